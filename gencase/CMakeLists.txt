@@ -14,6 +14,7 @@ add_library(coast_gencase STATIC
   src/triangle_mesh.cpp
   src/ply_reader.cpp
   src/draw_mesh.cpp
+  src/mesh_command_support.cpp
   src/fill_box.cpp
   src/command_runner.cpp
   src/bound_types.cpp

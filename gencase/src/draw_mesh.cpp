@@ -1,5 +1,6 @@
 #include "draw_mesh.h"
 
+#include "mesh_command_support.h"
 #include "ply_reader.h"
 #include "shape_bounds.h"
 
@@ -328,50 +329,9 @@ void rasterizeMesh(const TriangleMesh& tm, bool surface, bool solid, PointGrid& 
 #endif
 }
 
-namespace {
-
-// The mesh's triangles for <shapeout> (GenCase's own polygon layout for meshes is not known here).
-void recordMeshShape(const TriangleMesh& m, DrawState& s) {
-    if (!s.recordsShapes()) return;
-    const int base = static_cast<int>(s.shapes.points.size());
-    s.shapes.points.insert(s.shapes.points.end(), m.vertices.begin(), m.vertices.end());
-    for (const auto& t : m.triangles) {
-        s.shapes.polygons.push_back({base + t[0], base + t[1], base + t[2]});
-        s.shapes.mk.push_back(s.currentMk());
-        s.shapes.objId.push_back(s.shapes.shapes);
-    }
-    s.shapes.shapes++;
-    const unsigned mk = static_cast<unsigned>(s.currentMk());
-    if (std::find(s.shapeMks.begin(), s.shapeMks.end(), mk) == s.shapeMks.end()) {
-        s.shapeMks.push_back(mk);
-        s.shapeMkbounds.push_back(mkTypeOf(*s.label));
-    }
-}
-
-std::vector<Double3> points(const XMLElement* e, DefReader& r) {
-    std::vector<Double3> p;
-    for (const XMLElement* c = e->FirstChildElement("point"); c; c = c->NextSiblingElement("point")) p.push_back(r.xyz(c));
-    return p;
-}
-
-void requireMesh(const XMLElement* e, DefReader& r) {
-    if (!meshSupportBuilt()) r.fail(e, "this gencase was built without CGAL, needed for mesh shapes");
-}
-
-// Mode → (surface, solid) for a shape that may be filled.
-std::pair<bool, bool> modeParts(DrawMode m) {
-    switch (m) {
-        case DrawMode::Full: return {true, true};
-        case DrawMode::Solid: return {false, true};
-        default: return {true, false};
-    }
-}
-
-}  // namespace
-
 void drawPrism(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g) {
-    requireMesh(e, r);
-    auto p = points(e, r);
+    requireMeshSupport(e, r);
+    auto p = readPoints(e, r);
     if (p.size() < 6 || p.size() % 2) r.fail(e, "drawprism needs 2·N points (N ≥ 3): the first face, then the second");
     if (!s.label) return;
     for (auto& q : p) q = s.matrix.apply(q);
@@ -396,13 +356,13 @@ void drawPrism(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g) {
     const bool towardsSecond = nrm[0] * (c2[0] - c1[0]) + nrm[1] * (c2[1] - c1[1]) + nrm[2] * (c2[2] - c1[2]) > 0;
     requireMeshInDomain(m, g.lattice(), r, e);
     recordMeshShape(m, s);
-    auto [surface, solid] = modeParts(s.mode);
+    auto [surface, solid] = meshModeParts(s.mode);
     rasterizeMesh(m, surface, solid && towardsSecond, g, *s.label);
 }
 
 void drawTriangles(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g) {
-    requireMesh(e, r);
-    auto p = points(e, r);
+    requireMeshSupport(e, r);
+    auto p = readPoints(e, r);
     if (p.empty() || p.size() % 3) r.fail(e, "drawtriangles needs points in threes");
     if (!s.label) return;
     TriangleMesh m;
@@ -418,8 +378,8 @@ void drawFileStl(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g) 
 void drawFilePly(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g) { drawFileMesh(e, r, s, g, true); }
 
 void drawPolygon(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g) {
-    requireMesh(e, r);
-    auto p = points(e, r);
+    requireMeshSupport(e, r);
+    auto p = readPoints(e, r);
     if (p.size() < 3) r.fail(e, "drawpolygon needs at least three points");
     if (!s.label) return;
     TriangleMesh m;
@@ -432,7 +392,7 @@ void drawPolygon(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g) 
 }
 
 void drawFileMesh(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g, bool ply) {
-    requireMesh(e, r);
+    requireMeshSupport(e, r);
     std::filesystem::path file = r.text(e, "file");
     if (file.is_relative()) file = std::filesystem::path(r.file()).parent_path() / file;
     if (!std::filesystem::exists(file)) r.fail(e, "the mesh file " + file.string() + " does not exist");
@@ -457,7 +417,7 @@ void drawFileMesh(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g,
             r.fail(e, "cannot fill " + file.string() + ": the mesh is not closed or not consistently oriented; edges:" + list);
         }
     }
-    auto [surface, solid] = modeParts(s.mode);
+    auto [surface, solid] = meshModeParts(s.mode);
     if (!autofill) solid = false, surface = true;
     rasterizeMesh(m, surface, solid, g, *s.label);
 }
