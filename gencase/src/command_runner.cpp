@@ -7,6 +7,7 @@
 #include "draw_box.h"
 #include "draw_cylinder.h"
 #include "draw_mesh.h"
+#include "draw_pyramid.h"
 #include "draw_sphere.h"
 #include "fill_box.h"
 
@@ -35,6 +36,7 @@ void CommandRunner::run(const XMLElement* e, int depth) {
     else if (n == "drawsphere") drawSphere(e, r_, s_, g_);
     else if (n == "drawcylinder") drawCylinder(e, r_, s_, g_);
     else if (n == "drawprism") drawPrism(e, r_, s_, g_);
+    else if (n == "drawpyramid") drawPyramid(e, r_, s_, g_);
     else if (n == "drawtriangles") drawTriangles(e, r_, s_, g_);
     else if (n == "drawfilestl") drawFileStl(e, r_, s_, g_);
     else if (n == "drawfileply") drawFilePly(e, r_, s_, g_);

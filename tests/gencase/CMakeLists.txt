@@ -9,6 +9,7 @@ add_executable(gencase_tests
   motion_floating_test.cpp
   mesh_shapes_test.cpp
   mesh_columns_test.cpp
+  pyramid_test.cpp
   examples_test.cpp
   schema_test.cpp
 )
