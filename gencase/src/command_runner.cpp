@@ -6,6 +6,7 @@
 
 #include "draw_box.h"
 #include "draw_cylinder.h"
+#include "draw_extrude.h"
 #include "draw_mesh.h"
 #include "draw_pyramid.h"
 #include "draw_sphere.h"
@@ -37,6 +38,7 @@ void CommandRunner::run(const XMLElement* e, int depth) {
     else if (n == "drawcylinder") drawCylinder(e, r_, s_, g_);
     else if (n == "drawprism") drawPrism(e, r_, s_, g_);
     else if (n == "drawpyramid") drawPyramid(e, r_, s_, g_);
+    else if (n == "drawextrude") drawExtrude(e, r_, s_, g_);
     else if (n == "drawtriangles") drawTriangles(e, r_, s_, g_);
     else if (n == "drawfilestl") drawFileStl(e, r_, s_, g_);
     else if (n == "drawfileply") drawFilePly(e, r_, s_, g_);

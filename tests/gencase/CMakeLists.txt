@@ -10,6 +10,8 @@ add_executable(gencase_tests
   mesh_shapes_test.cpp
   mesh_columns_test.cpp
   pyramid_test.cpp
+  extrude_test.cpp
+  pyramid_extrude_bad_input_test.cpp
   examples_test.cpp
   schema_test.cpp
 )
