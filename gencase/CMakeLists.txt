@@ -17,6 +17,7 @@ add_library(coast_gencase STATIC
   src/mesh_command_support.cpp
   src/draw_pyramid.cpp
   src/draw_extrude.cpp
+  src/round_shape_mesh.cpp
   src/fill_box.cpp
   src/command_runner.cpp
   src/bound_types.cpp

@@ -111,18 +111,13 @@ void CommandRunner::setMk(const XMLElement* e, bool fluid) {
 void CommandRunner::shapeOut(const XMLElement* e) {
     std::string file = r_.text(e, "file");
     if (s_.shapes.polygons.empty()) {
-        r_.warn(e, s_.unrecordedShapes ? "only spheres or cylinders were drawn since the last shapeout; their VTK "
-                                         "shapes are not written yet, so no file"
-                                       : "no shape drawn since the last shapeout; no file written");
-        s_.unrecordedShapes = 0;
+        r_.warn(e, "no shape drawn since the last shapeout; no file written");
         s_.shapes.clear();
         return;
     }
     std::filesystem::path prefix(outPrefix_);
     std::string name = prefix.filename().string() + "_" + file + (s_.shapeDp ? "_Dp" : "") + ".vtk";
     s_.shapeFiles.push_back({name, s_.shapeMks, s_.shapeMkbounds, s_.shapes});
-    if (s_.unrecordedShapes) r_.warn(e, "spheres and cylinders are left out of this shape file (not written yet)");
-    s_.unrecordedShapes = 0;
     s_.shapes.clear();
     s_.shapeMks.clear();
     s_.shapeMkbounds.clear();

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "draw_box.h"
+#include "mesh_command_support.h"
+#include "round_shape_mesh.h"
 #include "shape_bounds.h"
 
 namespace coast::gencase {
@@ -39,7 +41,9 @@ void drawSphere(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g) {
         drawBoxWire(g, lo, hi, *s.label);
         return;
     }
-    if (s.recordsShapes()) ++s.unrecordedShapes;
+    // In dp mode the shape shows the centre where the particles are: on its lattice point.
+    const Double3 shown = s.shapeDp ? Double3{l.coord(0, ci[0]), l.coord(1, ci[1]), l.coord(2, ci[2])} : c;
+    recordMeshShape(sphereSurface(shown, rr * l.dp), s);
     const bool solid = s.mode == DrawMode::Solid || s.mode == DrawMode::Full;
     const bool face = s.mode == DrawMode::Face || s.mode == DrawMode::Full;
     const double shellR = std::floor(rr + 0.5);

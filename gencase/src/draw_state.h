@@ -21,7 +21,6 @@ struct DrawState {
     uint32_t boundCount = kMaxMkType + 1, fluidCount = kMaxMkType + 1;  // from <mkconfig>
     bool shapeBound = true, shapeFluid = true, shapeDp = false;
     ShapeCollector shapes;
-    int unrecordedShapes = 0;  // spheres and cylinders drawn since the last shapeout (no VTK yet)
     std::vector<ShapeFile> shapeFiles;
     std::vector<unsigned> shapeMks, shapeMkbounds;  // of the collected shapes, in drawing order
 

@@ -11,6 +11,7 @@ add_executable(gencase_tests
   mesh_columns_test.cpp
   pyramid_test.cpp
   extrude_test.cpp
+  round_shapeout_test.cpp
   pyramid_extrude_bad_input_test.cpp
   examples_test.cpp
   schema_test.cpp
