@@ -3,7 +3,8 @@
 # own CPU figure in ../shared/reference/perf.md was measured on, with the error against DualSPHysics's run.
 # With FULL=1 it also runs the full-resolution CaseDambreak (171,496 particles, GenCase's own Case.bi4 from
 # dambreak_full, unpacked with xz) for 0.02 s of simulated time.
-# Usage: [FULL=1] bench/cpu_bench.sh [BUILD_DIR] [THREADS]
+# CELLMODE=half|full picks the neighbour cells (sphcore -cellmode).
+# Usage: [FULL=1] [CELLMODE=half|full] bench/cpu_bench.sh [BUILD_DIR] [THREADS]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
@@ -12,7 +13,7 @@ ref=$root/../shared/reference/dambreak_coarse
 [ -d "$ref" ] || { echo "cpu_bench: $ref is absent"; exit 77; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-OMP_NUM_THREADS=$threads "$build/sphcore/sphcore" -cpu "$ref/CaseDambreakCoarse" "$out" > "$out/log"
+OMP_NUM_THREADS=$threads "$build/sphcore/sphcore" -cpu "$ref/CaseDambreakCoarse" "$out" ${CELLMODE:+-cellmode:$CELLMODE} > "$out/log"
 steps=$(grep 'Steps of simulation' "$out/log" | awk -F': ' '{print $2}')
 rt=$(grep 'Simulation runtime' "$out/log" | awk -F': ' '{print $2}' | awk '{print $1}')
 pps=$(grep 'Particle-steps per second' "$out/log" | awk -F': ' '{print $2}')
@@ -28,7 +29,7 @@ if [ "${FULL:-0}" = 1 ]; then
   mkdir -p "$out/full"
   xz -dc "$full/CaseDambreak.bi4.xz" > "$out/full/CaseDambreak.bi4"
   cp "$full/CaseDambreak.xml" "$out/full/"
-  OMP_NUM_THREADS=$threads "$build/sphcore/sphcore" -cpu "$out/full/CaseDambreak" "$out/full/run" -tmax:0.02 -tout:0.02 > "$out/full/log"
+  OMP_NUM_THREADS=$threads "$build/sphcore/sphcore" -cpu "$out/full/CaseDambreak" "$out/full/run" -tmax:0.02 -tout:0.02 ${CELLMODE:+-cellmode:$CELLMODE} > "$out/full/log"
   printf 'case CaseDambreak (full) dp 0.0085, 171496 particles, 0.02 s: steps %s  simulation runtime %s s  particle-steps/s %s\n' \
     "$(grep 'Steps of simulation' "$out/full/log" | awk -F': ' '{print $2}')" \
     "$(grep 'Simulation runtime' "$out/full/log" | awk -F': ' '{print $2}' | awk '{print $1}')" \

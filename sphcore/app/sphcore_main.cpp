@@ -23,6 +23,7 @@ const char* kHelp =
     "  -tout:T             output interval, overrides TimeOut\n"
     "  -partbegin:N dir    restart from Part_NNNN.bi4 in dir (or dir/data)\n"
     "  -sv:bi4,csv,vtk     also write data/PartCsv_NNNN.csv and vtks/PartVtk_NNNN.vtk\n"
+    "  -cellmode:half|full neighbour cells of side h or 2h (default: half on the GPU, full on the CPU)\n"
     "  -h                  this help\n";
 
 }  // namespace
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
             std::fputs(kHelp, stdout);
             return 0;
         }
-        cl.checkKnown({"h", "help", "cpu", "gpu", "dirdataout", "tmax", "tout", "partbegin", "sv"});
+        cl.checkKnown({"h", "help", "cpu", "gpu", "dirdataout", "tmax", "tout", "partbegin", "sv", "cellmode"});
         // -dirdataout and -partbegin take the next word as their value.
         std::vector<std::string> pos;
         sph::RunOptions opt;
@@ -62,6 +63,10 @@ int main(int argc, char** argv) {
             } else if (a.name == "gpu") {
                 opt.gpu = true;
                 opt.gpuId = a.hasValue ? int(parseInt(a.value, "-gpu")) : 0;
+            } else if (a.name == "cellmode") {
+                if (a.value == "half" || a.value == "h") opt.cellReach = 2;
+                else if (a.value == "full" || a.value == "2h") opt.cellReach = 1;
+                else throw UsageError("-cellmode: expected half or full, not '" + a.value + "'");
             } else if (a.name == "cpu") {
                 opt.gpu = false;
             } else if (a.name == "sv") {

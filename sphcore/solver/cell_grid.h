@@ -3,13 +3,16 @@
 
 namespace coast::sph {
 
-// The uniform grid of cells (side >= 2h, the kernel support) over the simulation domain, identical on
-// host and device so both backends bin a particle into the same cell. Periodic axes wrap: their cell
-// side divides the period exactly, so a neighbour across the boundary is at most one cell away.
+// The uniform grid of cells over the simulation domain, identical on host and device so both backends
+// bin a particle into the same cell. A cell's side is at least support/reach, so every neighbour lies
+// within `reach` cells. Periodic axes wrap: their cell side divides the period exactly.
 struct CellGrid {
     Vec3d min{0, 0, 0};
-    Vec3d inv{1, 1, 1};  // 1 / cell side, per axis
+    Vec3d inv{1, 1, 1};   // 1 / cell side, per axis
+    Vec3d side{1, 1, 1};  // cell side, per axis
     int nx = 1, ny = 1, nz = 1;
+    int reach = 1;        // cells searched on each side of a particle's own (1: side 2h, 2: side h)
+    double support = 0;   // kernel support 2h, to skip cells that no neighbour can be in
     bool twoD = false;
     bool perX = false, perY = false, perZ = false;
     Vec3d period{0, 0, 0};  // domain lengths of the periodic axes
@@ -36,9 +39,9 @@ struct PeriodicAxes {
     bool x = false, y = false, z = false;
 };
 
-// Cell side 2h; along periodic axes the side is stretched so that a whole number of cells fills the
-// period (at least 3, so that the 3 neighbouring cells are distinct).
-CellGrid makeCellGrid(const Vec3d& domainMin, const Vec3d& domainMax, double cellSize, bool twoD,
+// Cell side support/reach; along periodic axes the side is stretched so that a whole number of cells
+// fills the period (at least 2 reach + 1, so that the cells searched around a particle are distinct).
+CellGrid makeCellGrid(const Vec3d& domainMin, const Vec3d& domainMax, double support, int reach, bool twoD,
                       PeriodicAxes periodic = {});
 
 }  // namespace coast::sph

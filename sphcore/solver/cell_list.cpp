@@ -7,28 +7,35 @@
 
 namespace coast::sph {
 
-CellGrid makeCellGrid(const Vec3d& dmin, const Vec3d& dmax, double cellSize, bool twoD, PeriodicAxes per) {
+CellGrid makeCellGrid(const Vec3d& dmin, const Vec3d& dmax, double support, int reach, bool twoD, PeriodicAxes per) {
+    if (reach < 1) throw std::runtime_error("cell grid: reach must be at least 1");
     CellGrid g;
     g.min = dmin;
     g.twoD = twoD;
-    auto axis = [&](double lo, double hi, bool periodic, int& n, double& inv, double& period) {
+    g.reach = reach;
+    g.support = support;
+    const double cellSize = support / reach;
+    auto axis = [&](double lo, double hi, bool periodic, int& n, double& inv, double& side, double& period) {
         double len = hi - lo;
         if (periodic) {
             n = int(std::floor(len / cellSize));
-            if (n < 3)
+            if (n < 2 * reach + 1)
                 throw std::runtime_error("periodic axis of length " + std::to_string(len) +
-                                         " m is shorter than 3 kernel supports (" + std::to_string(3 * cellSize) + " m)");
+                                         " m is shorter than " + std::to_string(2 * reach + 1) + " cells of " +
+                                         std::to_string(cellSize) + " m");
             inv = n / len;
+            side = len / n;
             period = len;
         } else {
             n = std::max(1, int(std::ceil(len / cellSize)));
             inv = 1.0 / cellSize;
+            side = cellSize;
         }
     };
-    axis(dmin.x, dmax.x, per.x, g.nx, g.inv.x, g.period.x);
-    axis(dmin.z, dmax.z, per.z, g.nz, g.inv.z, g.period.z);
-    if (twoD) { g.ny = 1; g.inv.y = 1.0 / cellSize; }
-    else axis(dmin.y, dmax.y, per.y, g.ny, g.inv.y, g.period.y);
+    axis(dmin.x, dmax.x, per.x, g.nx, g.inv.x, g.side.x, g.period.x);
+    axis(dmin.z, dmax.z, per.z, g.nz, g.inv.z, g.side.z, g.period.z);
+    if (twoD) { g.ny = 1; g.inv.y = 1.0 / cellSize; g.side.y = cellSize; }
+    else axis(dmin.y, dmax.y, per.y, g.ny, g.inv.y, g.side.y, g.period.y);
     g.perX = per.x;
     g.perY = per.y && !twoD;
     g.perZ = per.z;

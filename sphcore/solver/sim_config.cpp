@@ -48,8 +48,8 @@ double domainCoordinate(const CaseXml& xml, const tinyxml2::XMLElement* e, const
 }  // namespace
 
 CellGrid makeSimulationGrid(const SimConfig& c) {
-    return makeCellGrid({c.mapMin[0], c.mapMin[1], c.mapMin[2]}, {c.mapMax[0], c.mapMax[1], c.mapMax[2]}, 2 * c.h, c.twoD,
-                        c.periodic);
+    return makeCellGrid({c.mapMin[0], c.mapMin[1], c.mapMin[2]}, {c.mapMax[0], c.mapMax[1], c.mapMax[2]}, 2 * c.h,
+                        c.cellReach, c.twoD, c.periodic);
 }
 
 int periodicMode(const PeriodicAxes& p) { return (p.x ? 1 : 0) + (p.y ? 2 : 0) + (p.z ? 4 : 0); }

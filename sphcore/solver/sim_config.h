@@ -37,13 +37,14 @@ struct SimConfig {
     bool savePosDouble = false;
     Double3 mapMin{}, mapMax{};  // simulation domain
     PeriodicAxes periodic;       // from XPeriodicIncY/Z, YPeriodicIncX/Z, ZPeriodicIncX/Y, XYPeriodic, ...
+    int cellReach = 1;           // cells of side 2h/cellReach: 1 = DualSPHysics's "full" (2h), 2 = "half" (h)
     std::vector<std::string> warnings;
 };
 
 // Reads the solver's view of a case; errors name Case.xml and the element/line.
 SimConfig loadSimConfig(const CaseXml& xml, const PartRootInfo& bi4);
 
-// The cell grid of a run (cells of side 2h, periodic axes wrapping).
+// The cell grid of a run (cells of side 2h/cellReach, periodic axes wrapping).
 CellGrid makeSimulationGrid(const SimConfig& c);
 // DualSPHysics PeriMode code: 0 none, 1 X, 2 Y, 4 Z, summed.
 int periodicMode(const PeriodicAxes& p);

@@ -38,6 +38,8 @@ Simulation::Simulation(RunOptions opt)
     : opt_(std::move(opt)), lc_(loadCase(opt_.casePath, opt_.partBegin)), s_(lc_.state), c_(lc_.config) {
     if (opt_.tmax >= 0) c_.timeMax = opt_.tmax;
     if (opt_.tout > 0) c_.timeOut = opt_.tout;
+    // Cells of h suit the GPU (fewer candidates per lane), cells of 2h the CPU (fewer rows per particle).
+    c_.cellReach = opt_.cellReach > 0 ? opt_.cellReach : (opt_.gpu ? 2 : 1);
     if (c_.timeOut <= 0) throw UsageError("TimeOut must be positive");
     std::filesystem::create_directories(opt_.outDir);
     log_ = std::make_unique<RunLog>(opt_.outDir + "/Run.out");
@@ -132,8 +134,9 @@ RunSummary Simulation::run() {
              c_.step == StepKind::Verlet ? ("(" + std::to_string(c_.verletSteps) + ")").c_str() : "", c_.shepardSteps);
     L.printf("Dp=%g  H=%.9g  B=%.9g  Cs0=%.9g  DtIni=%.6g  DtMin=%.6g  CFL=%g", c_.dp, c_.h, c_.b, c_.cs0, c_.dtIni,
              c_.dtMin, c_.cfl);
-    L.printf("Domain: (%g, %g, %g) - (%g, %g, %g)  cell size 2h", c_.mapMin[0], c_.mapMin[1], c_.mapMin[2], c_.mapMax[0],
-             c_.mapMax[1], c_.mapMax[2]);
+    L.printf("Domain: (%g, %g, %g) - (%g, %g, %g)  cell size %s (-cellmode:%s)", c_.mapMin[0], c_.mapMin[1],
+             c_.mapMin[2], c_.mapMax[0], c_.mapMax[1], c_.mapMax[2], c_.cellReach == 1 ? "2h" : "h",
+             c_.cellReach == 1 ? "full" : "half");
     L.printf("Backend: %s  memory per particle %zu bytes", backend_->name(), backend_->bytesPerParticle());
     L.printf("TimeMax=%g  TimeOut=%g", c_.timeMax, c_.timeOut);
     for (const auto& m : lc_.motion.describe()) L.line("Motion: " + m);

@@ -20,6 +20,7 @@ struct RunOptions {
     bool saveVtk = false;  // -sv:vtk, into outdir/vtks
     bool gpu = false;
     int gpuId = 0;
+    int cellReach = 0;  // -cellmode: 1 full (cells of 2h), 2 half (cells of h); 0 = the default
 };
 
 struct RunSummary {

@@ -48,7 +48,7 @@ TEST(ShepardFilter, RestoresAPerturbedUniformField) {
     SimConfig c = config(dp);
     auto eval = makeCpuForceEvaluator(c);
     CellList cells;
-    cells.configure(makeCellGrid({-0.05, -0.05, -0.05}, {0.45, 0.05, 0.45}, 2 * c.h, true));
+    cells.configure(makeCellGrid({-0.05, -0.05, -0.05}, {0.45, 0.05, 0.45}, 2 * c.h, 1, true));
     // Masses m = rho0 dp^2 with densities 1000 (1 + 2% noise): the filter takes each particle back
     // towards the density its neighbourhood implies (eq. 8-9: sum m W / sum (m/rho) W).
     std::mt19937 rng(7);

@@ -1,0 +1,131 @@
+// The cell traversal finds exactly the particles within the support, once each, for cells of 2h, h and
+// 2h/3, with and without periodic axes, against an all-pairs search with minimum-image distances.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <tuple>
+
+#include "solver/cell_list.h"
+#include "solver/neighbour_visit.h"
+
+using namespace coast::sph;
+
+namespace {
+
+struct Setup {
+    const char* name;
+    int reach;
+    bool twoD;
+    PeriodicAxes per;
+};
+
+// (particle, image shift in whole periods per axis) pairs found for particle a.
+using Found = std::set<std::tuple<uint32_t, int, int, int>>;
+
+void checkTraversal(const Setup& su) {
+    const Vec3d lo{0, 0, 0}, hi{1.0, su.twoD ? 0.0 : 0.8, 0.6};
+    const double support = 0.13;
+    CellGrid g = makeCellGrid(lo, hi, support, su.reach, su.twoD, su.per);
+    ParticleState s;
+    const size_t n = 3000, nb = 900;
+    s.resize(n);
+    s.nBound = nb;
+    std::mt19937 rng(7 + su.reach);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (size_t i = 0; i < n; ++i) {
+        s.idp[i] = uint32_t(i);
+        // A few particles sit just outside the domain (clamped into the edge cells) on non-periodic axes.
+        auto coord = [&](double a, double b, bool periodic) {
+            double t = u(rng);
+            return periodic ? a + t * (b - a) : a - 0.02 + t * (b - a + 0.04);
+        };
+        s.pos[i] = {coord(lo.x, hi.x, su.per.x), su.twoD ? 0.0 : coord(lo.y, hi.y, su.per.y), coord(lo.z, hi.z, su.per.z)};
+    }
+    CellList cells;
+    cells.configure(g);
+    cells.sortParticles(s);
+    const Vec3d period{hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
+    size_t checked = 0, pairs = 0;
+    for (uint32_t a = 0; a < n; a += 7) {
+        Found got;
+        bool duplicate = false;
+        visitNeighbourRows(
+            g, s.pos[a], true, [&](int c) { return cells.boundBegin(c); }, [&](int c) { return cells.fluidBegin(c); },
+            [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
+                if (b0 < b1) EXPECT_EQ(bound, b1 <= nb) << "a range mixes boundary and fluid particles";
+                for (uint32_t b = b0; b < b1; ++b) {
+                    Vec3d d = s.pos[a] - (s.pos[b] + shift);
+                    if (d.x * d.x + d.y * d.y + d.z * d.z >= support * support || b == a) continue;
+                    auto key = std::make_tuple(b, int(std::lround(shift.x / period.x)),
+                                               su.twoD ? 0 : int(std::lround(shift.y / std::max(period.y, 1e-9))),
+                                               int(std::lround(shift.z / period.z)));
+                    duplicate |= !got.insert(key).second;
+                }
+            });
+        Found want;
+        for (uint32_t b = 0; b < n; ++b) {
+            for (int ix = -1; ix <= 1; ++ix)
+                for (int iy = -1; iy <= 1; ++iy)
+                    for (int iz = -1; iz <= 1; ++iz) {
+                        if ((ix && !su.per.x) || (iy && (!su.per.y || su.twoD)) || (iz && !su.per.z)) continue;
+                        Vec3d d = s.pos[a] - (s.pos[b] + Vec3d{ix * period.x, iy * period.y, iz * period.z});
+                        if (b != a && d.x * d.x + d.y * d.y + d.z * d.z < support * support)
+                            want.insert(std::make_tuple(b, ix, iy, iz));
+                    }
+        }
+        EXPECT_FALSE(duplicate) << su.name << ": particle " << a << " visited a neighbour twice";
+        ASSERT_EQ(got, want) << su.name << ": particle " << a << " at (" << s.pos[a].x << ", " << s.pos[a].y << ", "
+                             << s.pos[a].z << ")";
+        ++checked;
+        pairs += want.size();
+    }
+    EXPECT_GT(pairs, 10 * checked) << "the test case should give every particle many neighbours";
+}
+
+}  // namespace
+
+TEST(NeighbourVisit, CellsOf2hFindExactlyTheNeighbours) { checkTraversal({"3-D, cells of 2h", 1, false, {}}); }
+TEST(NeighbourVisit, CellsOfHFindExactlyTheNeighbours) { checkTraversal({"3-D, cells of h", 2, false, {}}); }
+TEST(NeighbourVisit, CellsOfTwoThirdsHFindExactlyTheNeighbours) { checkTraversal({"3-D, cells of 2h/3", 3, false, {}}); }
+TEST(NeighbourVisit, TwoDimensionalCells) {
+    checkTraversal({"2-D, cells of 2h", 1, true, {}});
+    checkTraversal({"2-D, cells of h", 2, true, {}});
+}
+TEST(NeighbourVisit, PeriodicAxesWrapOnce) {
+    checkTraversal({"periodic x, cells of 2h", 1, false, {true, false, false}});
+    checkTraversal({"periodic x and y, cells of h", 2, false, {true, true, false}});
+    checkTraversal({"periodic x, y and z, cells of h", 2, false, {true, true, true}});
+    checkTraversal({"2-D periodic x, cells of h", 2, true, {true, false, false}});
+}
+TEST(NeighbourVisit, CellsOfHVisitFewerCandidates) {
+    // Only cells that the support reaches are searched, and cells of h waste half as much volume as cells of 2h.
+    const Vec3d lo{0, 0, 0}, hi{1, 1, 1};
+    const double support = 0.1;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.2, 0.8);
+    double volume[3] = {0, 0, 0};
+    for (int reach : {1, 2}) {
+        CellGrid g = makeCellGrid(lo, hi, support, reach, false);
+        for (int k = 0; k < 2000; ++k) {
+            Vec3d p{u(rng), u(rng), u(rng)};
+            // Each visited range is a row of cells: count the cells through fake starts of one particle per cell.
+            visitNeighbourRows(g, p, false, [](int c) { return uint32_t(c); }, [](int c) { return uint32_t(c); },
+                               [&](uint32_t b0, uint32_t b1, bool, Vec3d) { volume[reach] += double(b1 - b0); });
+        }
+        volume[reach] *= std::pow(support / reach, 3) / 2000;  // mean searched volume
+    }
+    const double ball = 4.0 / 3.0 * M_PI * std::pow(support, 3);
+    // The cells touching the ball: on average the volume of a cell grown by the support (Steiner's formula
+    // s^3 + 6 s^2 R + 3 pi s R^2 + 4/3 pi R^3): 20.6 s^3 = 4.92 balls for cells of 2h (27 whole cells would be
+    // 6.45), 84.2 s^3 = 2.51 balls for cells of h.
+    auto steiner = [&](double s) {
+        const double R = support;
+        return (s * s * s + 6 * s * s * R + 3 * M_PI * s * R * R + ball) / ball;
+    };
+    EXPECT_NEAR(volume[1] / ball, steiner(support), 0.05);
+    EXPECT_NEAR(volume[2] / ball, steiner(support / 2), 0.03);
+    EXPECT_LT(volume[2], 0.55 * volume[1]);
+}
