@@ -104,10 +104,46 @@ struct DeviceView {
     Vec3f gravity;
 };
 
-// One thread per particle gathers from the 9 (2-D: 3) rows of neighbouring cells, as the CPU loop does.
+constexpr int kHitCapacity = 32;  // neighbours found per chunk of a cell row before they are evaluated
+using HitBuffer = uint32_t[kHitCapacity][kBlock];
+
+// Calls pair(b, dr, r2, bIsBoundary) for every neighbour b of particle a within the support, traversing
+// cell rows as the CPU does. Each chunk of a row is first filtered into this thread's column of `hits`
+// and then evaluated, so the lanes of a warp run the pair physics together instead of one lane's hit
+// stalling the others' misses (about 1 candidate in 3 is a neighbour).
+template <class Pair>
+__device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__ posRho, uint32_t a, float4 pa4,
+                                 bool withBoundary, float support2, HitBuffer& hits, Pair&& pair) {
+    const uint32_t nc = uint32_t(v.grid.cellCount()), t = threadIdx.x;
+    visitNeighbourRows(
+        v.grid, v.pos[a], withBoundary, [&](int c) { return v.start[c]; }, [&](int c) { return v.start[nc + c]; },
+        [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
+            const float ax = pa4.x - float(shift.x), ay = pa4.y - float(shift.y), az = pa4.z - float(shift.z);
+            for (uint32_t c0 = b0; c0 < b1; c0 += kHitCapacity) {
+                const uint32_t c1 = min(c0 + uint32_t(kHitCapacity), b1);
+                int count = 0;
+                for (uint32_t b = c0; b < c1; ++b) {
+                    const float4 pb = posRho[b];
+                    const float dx = ax - pb.x, dy = ay - pb.y, dz = az - pb.z;
+                    const float r2 = dx * dx + dy * dy + dz * dz;
+                    if (r2 < support2 && r2 >= 1e-18f) hits[count++][t] = b;
+                }
+                for (int k = 0; k < count; ++k) {
+                    const uint32_t b = hits[k][t];
+                    const float4 pb = posRho[b];
+                    const Vec3f dr{ax - pb.x, ay - pb.y, az - pb.z};
+                    pair(b, dr, norm2(dr), bound);
+                }
+            }
+        });
+}
+
+// One thread per particle gathers from its neighbours.
 template <class In>
-__global__ void interact(In in, DeviceView v, const float4* __restrict__ posRho, const float4* __restrict__ velPress,
-                         Vec3f* ace, float* arho, float* stats) {
+__global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const float4* __restrict__ posRho,
+                                                   const float4* __restrict__ velPress, Vec3f* ace, float* arho,
+                                                   float* stats) {
+    __shared__ HitBuffer hits;
     uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
     float myAce = 0.f, myVisc = 0.f, myVel = 0.f;
     if (a < v.n) {
@@ -115,24 +151,15 @@ __global__ void interact(In in, DeviceView v, const float4* __restrict__ posRho,
         const float4 pa4 = posRho[a], va4 = velPress[a];
         const Vec3f va{va4.x, va4.y, va4.z};
         const float rhoA = pa4.w, pA = va4.w;
-        const uint32_t nc = uint32_t(v.grid.cellCount());
         InteractionSums sum;
-        visitNeighbourRows(
-            v.grid, v.pos[a], aFluid, [&](int c) { return v.start[c]; }, [&](int c) { return v.start[nc + c]; },
-            [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
-                const float ax = pa4.x - float(shift.x), ay = pa4.y - float(shift.y), az = pa4.z - float(shift.z);
-                for (uint32_t b = b0; b < b1; ++b) {
-                    const float4 pb = posRho[b];
-                    Vec3f dr{ax - pb.x, ay - pb.y, az - pb.z};
-                    float r2 = norm2(dr);
-                    if (r2 >= in.support2 || r2 < 1e-18f) continue;
-                    const float4 vb = velPress[b];
-                    Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
-                    if (!aFluid) in.boundaryFrom(dr, r2, dv, v.massFluid, sum);
-                    else if (bound) in.fluidFrom(dr, r2, dv, rhoA, pA, pb.w, vb.w, v.massBound, true, sum);
-                    else in.fluidFrom(dr, r2, dv, rhoA, pA, pb.w, vb.w, v.massFluid, false, sum);
-                }
-            });
+        forEachNeighbour(v, posRho, a, pa4, aFluid, in.support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
+            const float4 vb = velPress[b];
+            const Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
+            const float rhoB = posRho[b].w;
+            if (!aFluid) in.boundaryFrom(dr, r2, dv, v.massFluid, sum);
+            else if (bound) in.fluidFrom(dr, r2, dv, rhoA, pA, rhoB, vb.w, v.massBound, true, sum);
+            else in.fluidFrom(dr, r2, dv, rhoA, pA, rhoB, vb.w, v.massFluid, false, sum);
+        });
         if (aFluid) {
             myAce = sqrtf(norm2(sum.ace));
             myVel = norm2(va);
@@ -155,49 +182,40 @@ __global__ void interact(In in, DeviceView v, const float4* __restrict__ posRho,
     }
 }
 
+// SPS pass 1: each fluid particle's sub-particle stress from its velocity gradient.
 template <class Kernel>
-__global__ void spsStressKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v, SymTensor* tau) {
+__global__ void __launch_bounds__(kBlock) spsStressKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v,
+                                                          const float4* __restrict__ posRho,
+                                                          const float4* __restrict__ velPress, SymTensor* tau) {
+    __shared__ HitBuffer hits;
     uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
     if (a >= v.n) return;
     if (a < v.nb) { tau[a] = SymTensor{}; return; }
-    const uint32_t nc = uint32_t(v.grid.cellCount());
-    const Vec3d pa = v.pos[a];
-    const Vec3f va = v.vel[a];
+    const float4 pa4 = posRho[a], va4 = velPress[a];
     VelocityGradient g;
-    visitNeighbourRows(
-        v.grid, pa, true, [&](int c) { return v.start[c]; }, [&](int c) { return v.start[nc + c]; },
-        [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
-            for (uint32_t b = b0; b < b1; ++b) {
-                Vec3f dr = toFloat(pa - v.pos[b] - shift);
-                float r2 = norm2(dr);
-                if (r2 >= support2 || r2 < 1e-18f) continue;
-                g.add(v.vel[b] - va, dr, k.fac(sqrtf(r2)), (bound ? v.massBound : v.massFluid) / v.rho[b]);
-            }
-        });
+    forEachNeighbour(v, posRho, a, pa4, true, support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
+        const float4 vb = velPress[b];
+        g.add(Vec3f{vb.x - va4.x, vb.y - va4.y, vb.z - va4.z}, dr, k.fac(sqrtf(r2)),
+              (bound ? v.massBound : v.massFluid) / posRho[b].w);
+    });
     tau[a] = sps.stress(g);
 }
 
 // SPS pass 2: divergence of the stress added to the fluid accelerations.
 template <class Kernel>
-__global__ void spsAccelKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v, const SymTensor* tau,
-                               Vec3f* ace) {
+__global__ void __launch_bounds__(kBlock) spsAccelKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v,
+                                                         const float4* __restrict__ posRho, const SymTensor* tau,
+                                                         Vec3f* ace) {
+    __shared__ HitBuffer hits;
     uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
     if (a < v.nb || a >= v.n) return;
-    const uint32_t nc = uint32_t(v.grid.cellCount());
-    const Vec3d pa = v.pos[a];
+    const float4 pa4 = posRho[a];
     const SymTensor ta = tau[a];
-    const float rhoA = v.rho[a];
+    const float rhoA = pa4.w;
     Vec3f acc{0.f, 0.f, 0.f};
-    visitNeighbourRows(
-        v.grid, pa, true, [&](int c) { return v.start[c]; }, [&](int c) { return v.start[nc + c]; },
-        [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
-            for (uint32_t b = b0; b < b1; ++b) {
-                Vec3f dr = toFloat(pa - v.pos[b] - shift);
-                float r2 = norm2(dr);
-                if (r2 >= support2 || r2 < 1e-18f) continue;
-                acc += sps.accel(ta, rhoA, tau[b], v.rho[b], bound ? v.massBound : v.massFluid, dr, k.fac(sqrtf(r2)));
-            }
-        });
+    forEachNeighbour(v, posRho, a, pa4, true, support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
+        acc += sps.accel(ta, rhoA, tau[b], posRho[b].w, bound ? v.massBound : v.massFluid, dr, k.fac(sqrtf(r2)));
+    });
     ace[a] += acc;
 }
 
@@ -397,13 +415,14 @@ public:
         CK_LAUNCH("packInteraction");
         CK(cudaMemsetAsync(stats_.p, 0, 3 * sizeof(float)));
         if (sps_) {
-            spsStressKernel<<<blocks(n_), kBlock>>>(in_.kernel, in_.support2, *sps_, view(), tau_.p);
+            spsStressKernel<<<blocks(n_), kBlock>>>(in_.kernel, in_.support2, *sps_, view(), posRho_.p, velPress_.p,
+                                                    tau_.p);
             CK_LAUNCH("spsStress");
         }
         interact<<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p, stats_.p);
         CK_LAUNCH("interact");
         if (sps_) {
-            spsAccelKernel<<<blocks(n_), kBlock>>>(in_.kernel, in_.support2, *sps_, view(), tau_.p, ace_.p);
+            spsAccelKernel<<<blocks(n_), kBlock>>>(in_.kernel, in_.support2, *sps_, view(), posRho_.p, tau_.p, ace_.p);
             CK_LAUNCH("spsAccel");
         }
         float st[3];

@@ -28,11 +28,13 @@ bool haveGpu() {
         if (!haveGpu()) GTEST_SKIP() << "no CUDA device (or no CUDA build)"; \
     } while (0)
 
-RunSummary run(const std::string& base, const std::string& out, bool gpu) {
+// cellReach 0: the backend's default (cells of 2h on the CPU, h on the GPU).
+RunSummary run(const std::string& base, const std::string& out, bool gpu, int cellReach = 0) {
     RunOptions o;
     o.casePath = base;
     o.outDir = out;
     o.gpu = gpu;
+    o.cellReach = cellReach;
     return Simulation(o).run();
 }
 
@@ -44,11 +46,11 @@ void parameters(test::BoxCase& c, const char* tmax, const char* tout) {
     c.parameter("TimeOut", tout);
 }
 
-void compareDamBreak(test::BoxCase& c, const std::string& name, double mass) {
+void compareDamBreak(test::BoxCase& c, const std::string& name, double mass, int gpuCellReach = 0) {
     std::string dir = test::scratchDir("gpu_" + name).string();
     std::string base = c.write(dir, name);
     RunSummary a = run(base, dir + "/cpu", false);
-    RunSummary b = run(base, dir + "/gpu", true);
+    RunSummary b = run(base, dir + "/gpu", true, gpuCellReach);
     ASSERT_FALSE(a.unstable) << a.stopReason;
     ASSERT_FALSE(b.unstable) << b.stopReason;
     FlowMetrics ma = flowMetrics(dir + "/cpu/data/" + partFileName(a.parts - 1), mass);
@@ -84,6 +86,16 @@ TEST(GpuAgreement, DamBreak3DHalfSecond) {
     c.fluidBlock({dp, dp, dp}, {0.4, 0.66 - dp, 0.3});
     parameters(c, "0.5", "0.5");
     compareDamBreak(c, "DamBreak3D", 1000 * dp * dp * dp);
+}
+
+TEST(GpuAgreement, DamBreak3DCellsOf2h) {
+    REQUIRE_GPU();
+    const double dp = 0.02;
+    test::BoxCase c(dp, false);
+    c.tankWalls({0, 0, 0}, {1.6, 0.66, 0.4}, 1);
+    c.fluidBlock({dp, dp, dp}, {0.4, 0.66 - dp, 0.3});
+    parameters(c, "0.5", "0.5");
+    compareDamBreak(c, "DamBreak3DFull", 1000 * dp * dp * dp, 1);  // the GPU with -cellmode:full
 }
 
 TEST(GpuAgreement, DamBreak2DLaminarSpsSymplecticWendland) {
