@@ -28,4 +28,29 @@ private:
     const MkBlock* lastFluid_ = nullptr;
 };
 
+// typeOf / mkOf of CaseBlocks for ids asked in file order, which come in long runs of one block: it
+// remembers the last block found, so most ids cost one comparison instead of a binary search.
+class BlockLookup {
+public:
+    explicit BlockLookup(const CaseBlocks& b) : blocks_(b) {}
+    ParticleType typeOf(uint32_t id) {
+        const MkBlock* b = find(id);
+        return b ? b->type : blocks_.typeOf(id);
+    }
+    uint32_t mkOf(uint32_t id) {
+        const MkBlock* b = find(id);
+        return b ? b->mk : blocks_.mkOf(id);
+    }
+
+private:
+    const MkBlock* find(uint32_t id) {
+        if (last_ && id - last_->begin < last_->count) return last_;
+        if (const MkBlock* b = blocks_.blocks().findById(id)) last_ = b;
+        else return nullptr;
+        return last_;
+    }
+    const CaseBlocks& blocks_;
+    const MkBlock* last_ = nullptr;
+};
+
 }  // namespace coast::post

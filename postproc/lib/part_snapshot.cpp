@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "coast/error.h"
+#include "large_buffer.h"
 
 namespace coast::post {
 
@@ -15,10 +16,10 @@ void readSnapshot(const std::string& path, PartSnapshot& s) {
     s.cpart = f.state().cpart;
     s.time = f.state().timeStep;
     s.info = f.info();
-    s.idp.resize(n);
-    s.pos.resize(3 * n);
-    s.vel.resize(3 * n);
-    s.rhop.resize(n);
+    resizeLarge(s.idp, n);
+    resizeLarge(s.pos, 3 * n);
+    resizeLarge(s.vel, 3 * n);
+    resizeLarge(s.rhop, n);
     f.readIdp(s.idp);
     f.readPos(std::span<double>(s.pos));
     f.readVel(s.vel);
@@ -28,7 +29,27 @@ void readSnapshot(const std::string& path, PartSnapshot& s) {
 }
 
 float EquationOfState::pressure(float rhop) const {
-    return static_cast<float>(b * (std::pow(static_cast<double>(rhop) / rhop0, gamma) - 1.0));
+    const double x = static_cast<double>(rhop) / rhop0;
+    // The result must be the float of b·(pow(x, γ) − 1) exactly as computed with std::pow (the reference
+    // tools' values, byte for byte), but pow is most of the cost of a part's conversion. For an integer γ,
+    // x^γ by square-and-multiply (γ ≤ 16, |x| in [1e-15, 1e15]: no underflow or overflow) is within 16
+    // units in the last place (u = 2^-53) of the true power, and pow within 1; so pow's result lies in
+    // [p − d, p + d] with d = 64u·|p|. The float of b·(q − 1) is monotone in q, so when both ends give the
+    // same float, pow's result gives it too; otherwise (rare: |p − 1| so small that the interval straddles
+    // a float) pow decides. Tested against pow on every float density of 900..1100.
+    if (gamma >= 1 && gamma <= 16 && gamma == std::floor(gamma) && std::fabs(x) >= 1e-15 && std::fabs(x) <= 1e15) {
+        const int g = static_cast<int>(gamma);
+        double p = 1, base = x;
+        for (int e = g; e; e >>= 1) {
+            if (e & 1) p *= base;
+            if (e > 1) base *= base;
+        }
+        const double d = std::fabs(p) * 0x1p-47;
+        const double lo = b * ((p - d) - 1.0), hi = b * ((p + d) - 1.0);
+        const float flo = static_cast<float>(lo), fhi = static_cast<float>(hi);
+        if (flo == fhi && std::isfinite(flo)) return flo;
+    }
+    return static_cast<float>(b * (std::pow(x, gamma) - 1.0));
 }
 
 }  // namespace coast::post

@@ -1,5 +1,7 @@
 #include "particle_fields.h"
 
+#include "large_buffer.h"
+
 namespace coast::post {
 
 const std::vector<std::string>& particleVarNames() {
@@ -12,54 +14,64 @@ const std::vector<std::string>& defaultParticleVars() {
     return v;
 }
 
+namespace {
+
+// The field's array as a vector of T sized n, reusing the storage the field had (a cloud rebuilt for
+// every part then allocates, and the kernel zero-fills, nothing after the first part).
+template <class T> std::vector<T>& fieldArray(PointField& f, const char* name, const char* units, int components, size_t n) {
+    f.name = name;
+    f.units = units;
+    f.components = components;
+    if (!std::holds_alternative<std::vector<T>>(f.data)) f.data = std::vector<T>();
+    auto& d = std::get<std::vector<T>>(f.data);
+    resizeLarge(d, n * components);
+    return d;
+}
+
+}  // namespace
+
 void buildParticleCloud(const PartSnapshot& s, const CaseBlocks& blocks, const std::vector<uint32_t>& keep,
                         const std::vector<std::string>& vars, PointCloud& out) {
     const size_t n = keep.size();
-    out.pos.resize(3 * n);
+    const uint32_t* kp = keep.data();
+    resizeLarge(out.pos, 3 * n);
     for (size_t j = 0; j < n; ++j)
-        for (int k = 0; k < 3; ++k) out.pos[3 * j + k] = static_cast<float>(s.pos[3 * keep[j] + k]);
-    out.fields.clear();
+        for (int k = 0; k < 3; ++k) out.pos[3 * j + k] = static_cast<float>(s.pos[3 * size_t(kp[j]) + k]);
+    out.fields.resize(vars.size());
     const EquationOfState eos = EquationOfState::of(s.info);
+    BlockLookup lookup(blocks);
     auto massOf = [&](uint32_t i) {
-        return static_cast<float>(isBoundary(blocks.typeOf(s.idp[i])) ? s.info.massBound : s.info.massFluid);
+        return static_cast<float>(isBoundary(lookup.typeOf(s.idp[i])) ? s.info.massBound : s.info.massFluid);
     };
-    for (const auto& v : vars) {
-        PointField f;
+    for (size_t iv = 0; iv < vars.size(); ++iv) {
+        const std::string& v = vars[iv];
+        PointField& f = out.fields[iv];
         if (v == "idp") {
-            std::vector<uint32_t> d(n);
-            for (size_t j = 0; j < n; ++j) d[j] = s.idp[keep[j]];
-            f = {"Idp", "", 1, std::move(d)};
+            auto& d = fieldArray<uint32_t>(f, "Idp", "", 1, n);
+            for (size_t j = 0; j < n; ++j) d[j] = s.idp[kp[j]];
         } else if (v == "vel") {
-            std::vector<float> d(3 * n);
+            auto& d = fieldArray<float>(f, "Vel", "m/s", 3, n);
             for (size_t j = 0; j < n; ++j)
-                for (int k = 0; k < 3; ++k) d[3 * j + k] = s.vel[3 * keep[j] + k];
-            f = {"Vel", "m/s", 3, std::move(d)};
+                for (int k = 0; k < 3; ++k) d[3 * j + k] = s.vel[3 * size_t(kp[j]) + k];
         } else if (v == "rhop") {
-            std::vector<float> d(n);
-            for (size_t j = 0; j < n; ++j) d[j] = s.rhop[keep[j]];
-            f = {"Rhop", "kg/m^3", 1, std::move(d)};
+            auto& d = fieldArray<float>(f, "Rhop", "kg/m^3", 1, n);
+            for (size_t j = 0; j < n; ++j) d[j] = s.rhop[kp[j]];
         } else if (v == "mass") {
-            std::vector<float> d(n);
-            for (size_t j = 0; j < n; ++j) d[j] = massOf(keep[j]);
-            f = {"Mass", "kg", 1, std::move(d)};
+            auto& d = fieldArray<float>(f, "Mass", "kg", 1, n);
+            for (size_t j = 0; j < n; ++j) d[j] = massOf(kp[j]);
         } else if (v == "press") {
-            std::vector<float> d(n);
-            for (size_t j = 0; j < n; ++j) d[j] = eos.pressure(s.rhop[keep[j]]);
-            f = {"Press", "Pa", 1, std::move(d)};
+            auto& d = fieldArray<float>(f, "Press", "Pa", 1, n);
+            for (size_t j = 0; j < n; ++j) d[j] = eos.pressure(s.rhop[kp[j]]);
         } else if (v == "vol") {
-            std::vector<float> d(n);
-            for (size_t j = 0; j < n; ++j) d[j] = massOf(keep[j]) / s.rhop[keep[j]];
-            f = {"Vol", "m^3", 1, std::move(d)};
+            auto& d = fieldArray<float>(f, "Vol", "m^3", 1, n);
+            for (size_t j = 0; j < n; ++j) d[j] = massOf(kp[j]) / s.rhop[kp[j]];
         } else if (v == "type") {
-            std::vector<uint8_t> d(n);
-            for (size_t j = 0; j < n; ++j) d[j] = static_cast<uint8_t>(blocks.typeOf(s.idp[keep[j]]));
-            f = {"Type", "", 1, std::move(d)};
+            auto& d = fieldArray<uint8_t>(f, "Type", "", 1, n);
+            for (size_t j = 0; j < n; ++j) d[j] = static_cast<uint8_t>(lookup.typeOf(s.idp[kp[j]]));
         } else if (v == "mk") {
-            std::vector<uint16_t> d(n);
-            for (size_t j = 0; j < n; ++j) d[j] = static_cast<uint16_t>(blocks.mkOf(s.idp[keep[j]]));
-            f = {"Mk", "", 1, std::move(d)};
+            auto& d = fieldArray<uint16_t>(f, "Mk", "", 1, n);
+            for (size_t j = 0; j < n; ++j) d[j] = static_cast<uint16_t>(lookup.mkOf(s.idp[kp[j]]));
         }
-        out.fields.push_back(std::move(f));
     }
 }
 

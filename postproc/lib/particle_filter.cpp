@@ -1,5 +1,6 @@
 #include "particle_filter.h"
 
+#include "large_buffer.h"
 #include "tool_options.h"
 
 namespace coast::post {
@@ -26,10 +27,12 @@ void ParticleFilter::setBox(const std::array<double, 3>& min, const std::array<d
 void ParticleFilter::select(const PartSnapshot& s, const CaseBlocks& blocks, std::vector<uint32_t>& keep) const {
     keep.clear();
     const size_t n = s.size();
+    reserveLarge(keep, n);
+    BlockLookup lookup(blocks);
     for (size_t i = 0; i < n; ++i) {
         const uint32_t id = s.idp[i];
-        if (!types_[static_cast<size_t>(blocks.typeOf(id))]) continue;
-        if (mks_ && !mks_->count(blocks.mkOf(id))) continue;
+        if (!types_[static_cast<size_t>(lookup.typeOf(id))]) continue;
+        if (mks_ && !mks_->count(lookup.mkOf(id))) continue;
         if (hasBox_) {
             const double* p = &s.pos[3 * i];
             if (p[0] < min_[0] || p[1] < min_[1] || p[2] < min_[2] || p[0] > max_[0] || p[1] > max_[1] || p[2] > max_[2])

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 
 #include "coast/error.h"
 #include "coast/particle_files.h"
-#include "coast/legacy_vtk_writer.h"
+#include "legacy_vtk_stream.h"
 #include "output_set.h"
 #include "part_prefetcher.h"
 #include "part_series.h"
@@ -83,29 +84,43 @@ int run(const ToolOptions& opt) {
     std::vector<PvdEntry> pvd;
     Progress progress("partvtk", parts.size(), opt.has("quiet"));
     std::vector<uint32_t> keep;
-    PointCloud cloud;
+    // Three stages overlap: the prefetcher reads part i+1, this thread selects and converts part i, and a
+    // writer task writes part i-1. Two clouds: one being filled while the writer has the other.
+    PointCloud clouds[2];
+    std::vector<char> swapBuffer;  // the legacy writer's
+    VtpCache vtpCache;
+    std::future<void> writing;  // declared after `outputs`, so a failed run waits for it before removing files
     for (size_t i = 0; i < parts.size(); ++i) {
         const PartSnapshot& snap = i == 0 ? first : reader.next();
         filter.select(snap, blocks, keep);
+        PointCloud& cloud = clouds[i % 2];  // its previous writer finished before part i-1 was handed over
         buildParticleCloud(snap, blocks, keep, vars, cloud);
+        std::vector<std::string> files;  // this part's, in the order written
+        std::string vtk, vtp, csv;
         if (!vtkPath.empty()) {
-            std::string f = partSeriesName(vtkStem, parts[i].cpart, ".vtk");
-            writeLegacyVtk(f, cloud);
-            outputs.add(f);
+            vtk = partSeriesName(vtkStem, parts[i].cpart, ".vtk");
+            files.push_back(vtk);
             if (xml) {
-                std::string x = partSeriesName(vtkStem, parts[i].cpart, ".vtp");
-                writeVtp(x, cloud);
-                outputs.add(x);
-                pvd.push_back({snap.time, std::filesystem::path(x).filename().string()});
+                vtp = partSeriesName(vtkStem, parts[i].cpart, ".vtp");
+                files.push_back(vtp);
+                pvd.push_back({snap.time, std::filesystem::path(vtp).filename().string()});
             }
         }
         if (!csvPath.empty()) {
-            std::string f = partSeriesName(csvStem, parts[i].cpart, ".csv");
-            writeParticleCsv(f, cloud);
-            outputs.add(f);
+            csv = partSeriesName(csvStem, parts[i].cpart, ".csv");
+            files.push_back(csv);
         }
-        progress.step(i + 1, partFileName(parts[i].cpart) + ", " + std::to_string(keep.size()) + " particles");
+        if (writing.valid()) writing.get();  // part i-1 written (its error surfaces here)
+        for (const auto& f : files) outputs.add(f);  // removed if the run fails, even half-written ones
+        const std::string done = partFileName(parts[i].cpart) + ", " + std::to_string(keep.size()) + " particles";
+        writing = std::async(std::launch::async, [&, vtk, vtp, csv, done, i, c = &cloud] {
+            if (!vtk.empty()) writeLegacyVtkStreamed(vtk, *c, swapBuffer);
+            if (!vtp.empty()) writeVtp(vtp, *c, vtpCache);
+            if (!csv.empty()) writeParticleCsv(csv, *c);
+            progress.step(i + 1, done);
+        });
     }
+    if (writing.valid()) writing.get();
     if (!vtkPath.empty() && xml) {
         writePvd(vtkStem + ".pvd", pvd);
         outputs.add(vtkStem + ".pvd");

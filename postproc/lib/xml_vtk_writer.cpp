@@ -2,6 +2,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -12,7 +13,14 @@
 #include <vtkUnsignedShortArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include "coast/atomic_file.h"
@@ -22,48 +30,107 @@ namespace coast::post {
 
 namespace {
 
-template <class VtkArray, class T> vtkSmartPointer<vtkDataArray> makeArray(const PointField& f, const std::vector<T>& v) {
+// The cloud's own memory handed to VTK without a copy (save = 1: VTK never frees it); the writer only reads it.
+template <class VtkArray, class T> vtkSmartPointer<vtkDataArray> wrapArray(const PointField& f, const std::vector<T>& v) {
     auto a = vtkSmartPointer<VtkArray>::New();
     a->SetName(f.name.c_str());
     a->SetNumberOfComponents(f.components);
-    a->SetNumberOfTuples(static_cast<vtkIdType>(v.size() / f.components));
-    std::copy(v.begin(), v.end(), a->GetPointer(0));
+    a->SetArray(const_cast<T*>(v.data()), static_cast<vtkIdType>(v.size()), 1);
     return a;
 }
 
 vtkSmartPointer<vtkDataArray> toVtk(const PointField& f) {
     switch (f.data.index()) {
-        case 0: return makeArray<vtkFloatArray>(f, std::get<0>(f.data));
-        case 1: return makeArray<vtkUnsignedIntArray>(f, std::get<1>(f.data));
-        case 2: return makeArray<vtkIntArray>(f, std::get<2>(f.data));
-        case 3: return makeArray<vtkUnsignedShortArray>(f, std::get<3>(f.data));
-        default: return makeArray<vtkUnsignedCharArray>(f, std::get<4>(f.data));
+        case 0: return wrapArray<vtkFloatArray>(f, std::get<0>(f.data));
+        case 1: return wrapArray<vtkUnsignedIntArray>(f, std::get<1>(f.data));
+        case 2: return wrapArray<vtkIntArray>(f, std::get<2>(f.data));
+        case 3: return wrapArray<vtkUnsignedShortArray>(f, std::get<3>(f.data));
+        default: return wrapArray<vtkUnsignedCharArray>(f, std::get<4>(f.data));
     }
 }
 
+// A temporary file beside `path`, renamed into place by commit() and removed otherwise, for writers
+// (VTK's) that open the file by name themselves.
+class TempName {
+public:
+    explicit TempName(const std::string& path) : path_(path) {
+        std::filesystem::path p(path);
+        std::string dir = p.has_parent_path() ? p.parent_path().string() : std::string(".");
+        std::string pattern = dir + "/." + p.filename().string() + ".tmpXXXXXX";
+        std::vector<char> buf(pattern.begin(), pattern.end());
+        buf.push_back('\0');
+        int fd = ::mkstemp(buf.data());
+        if (fd < 0) throw FormatError(path, "", std::string("cannot create a file in '") + dir + "': " + std::strerror(errno));
+        ::close(fd);
+        tmp_ = buf.data();
+    }
+    ~TempName() {
+        if (!tmp_.empty()) ::unlink(tmp_.c_str());
+    }
+    TempName(const TempName&) = delete;
+    TempName& operator=(const TempName&) = delete;
+    const std::string& tmp() const { return tmp_; }
+    void commit() {
+        ::chmod(tmp_.c_str(), 0644);
+        if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
+            throw FormatError(path_, "", std::string("cannot write file: ") + std::strerror(errno));
+        tmp_.clear();
+    }
+
+private:
+    std::string path_, tmp_;
+};
+
 }  // namespace
 
+struct VtpCache::Verts {
+    vtkSmartPointer<vtkCellArray> cells;
+    vtkIdType np = -1;
+};
+
+VtpCache::VtpCache() : verts_(std::make_unique<Verts>()) {}
+VtpCache::~VtpCache() = default;
+
 void writeVtp(const std::string& path, const PointCloud& c) {
+    VtpCache cache;
+    writeVtp(path, c, cache);
+}
+
+void writeVtp(const std::string& path, const PointCloud& c, VtpCache& cache) {
     const vtkIdType np = static_cast<vtkIdType>(c.size());
+    vtkNew<vtkFloatArray> xyz;
+    xyz->SetNumberOfComponents(3);
+    xyz->SetArray(const_cast<float*>(c.pos.data()), static_cast<vtkIdType>(c.pos.size()), 1);
     vtkNew<vtkPoints> pts;
-    pts->SetDataTypeToFloat();
-    pts->SetNumberOfPoints(np);
-    std::copy(c.pos.begin(), c.pos.end(), static_cast<float*>(pts->GetVoidPointer(0)));
-    vtkNew<vtkCellArray> verts;
-    verts->AllocateExact(np, np);
-    for (vtkIdType i = 0; i < np; ++i) verts->InsertNextCell(1, &i);
+    pts->SetData(xyz);
+    // One vertex per point (offsets 0..np, connectivity 0..np-1), built once per particle count.
+    if (cache.verts_->np != np || !cache.verts_->cells) {
+        vtkNew<vtkIdTypeArray> offsets, conn;
+        offsets->SetNumberOfValues(np + 1);
+        conn->SetNumberOfValues(np);
+        vtkIdType* o = offsets->GetPointer(0);
+        vtkIdType* k = conn->GetPointer(0);
+        for (vtkIdType i = 0; i < np; ++i) o[i] = k[i] = i;
+        o[np] = np;
+        auto cells = vtkSmartPointer<vtkCellArray>::New();
+        cells->SetData(offsets, conn);
+        cache.verts_->cells = cells;
+        cache.verts_->np = np;
+    }
     vtkNew<vtkPolyData> poly;
     poly->SetPoints(pts);
-    poly->SetVerts(verts);
+    poly->SetVerts(cache.verts_->cells);
     for (const auto& f : c.fields) poly->GetPointData()->AddArray(toVtk(f));
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetInputData(poly);
     w->SetDataModeToAppended();
     w->EncodeAppendedDataOff();  // raw appended bytes: smaller and faster than base64
     w->SetCompressorTypeToLZ4();  // zlib costs ~4x the whole legacy write; LZ4 keeps .vtp cheap
-    w->SetWriteToOutputString(true);
-    if (!w->Write()) throw FormatError(path, "", "VTK could not encode the PolyData");
-    writeFileAtomic(path, w->GetOutputString());
+    // Straight to a file: an output string grows by reallocation, copying the whole file several times.
+    TempName tmp(path);
+    w->SetFileName(tmp.tmp().c_str());
+    if (!w->Write()) throw FormatError(path, "", "VTK could not write the PolyData");
+    tmp.commit();
 }
 
 void writePvd(const std::string& path, const std::vector<PvdEntry>& entries) {
