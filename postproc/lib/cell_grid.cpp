@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "coast/error.h"
+#include "large_buffer.h"
 
 namespace coast::post {
 
@@ -12,7 +13,7 @@ void CellGrid::build(const std::vector<double>& pos, const std::vector<uint32_t>
     pos_ = &pos;
     size_ = cellSize;
     members_ = members.size();
-    sorted_.resize(members.size());
+    resizeLarge(sorted_, members.size());
     if (members.empty()) return;
     std::array<double, 3> lo, hi;
     lo.fill(std::numeric_limits<double>::max());
@@ -40,8 +41,8 @@ void CellGrid::build(const std::vector<double>& pos, const std::vector<uint32_t>
     begin_.assign(static_cast<size_t>(cells) + 1, 0);
     for (uint32_t i : members) ++begin_[cellOf(i) + 1];
     for (size_t c = 1; c < begin_.size(); ++c) begin_[c] += begin_[c - 1];
-    std::vector<uint32_t> fill(begin_.begin(), begin_.end() - 1);
-    for (uint32_t i : members) sorted_[fill[cellOf(i)]++] = i;
+    fill_.assign(begin_.begin(), begin_.end() - 1);
+    for (uint32_t i : members) sorted_[fill_[cellOf(i)]++] = i;
 }
 
 }  // namespace coast::post

@@ -47,6 +47,7 @@ private:
     size_t members_ = 0;
     std::vector<uint32_t> begin_;   // per cell, first slot in sorted_ (size cells+1)
     std::vector<uint32_t> sorted_;  // particle indices by cell
+    std::vector<uint32_t> fill_;    // build's cursor per cell, kept so a rebuild allocates nothing
 };
 
 }  // namespace coast::post

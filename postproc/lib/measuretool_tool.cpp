@@ -6,6 +6,7 @@
 #include "coast/error.h"
 #include "coast/particle_files.h"
 #include "coast/legacy_vtk_writer.h"
+#include "large_buffer.h"
 #include "measure_csv_writer.h"
 #include "measure_points.h"
 #include "measure_vars.h"
@@ -113,6 +114,8 @@ int run(const ToolOptions& opt) {
     double threshold = twoD ? 0.4 : 0.5;
     if (auto v = opt.value("elevation"); v && !v->empty()) threshold = parseDouble(*v, "-elevation");
     const SphKernel kernel(kind, first.info.h, twoD);
+    set.pressure = std::find(keys.begin(), keys.end(), "press") != keys.end();  // else no pow per particle
+    PointInterpolator interp(kernel, set);  // one for every part: its grid and buffers are reused
 
     std::vector<MeasureSeries> tables;
     for (const auto& k : keys) {
@@ -146,10 +149,10 @@ int run(const ToolOptions& opt) {
             }
         }
         filter.select(snap, blocks, members);
-        mass.resize(snap.size());
+        resizeLarge(mass, snap.size());
+        BlockLookup lookup(blocks);
         for (uint32_t i : members)
-            mass[i] = static_cast<float>(isBoundary(blocks.typeOf(snap.idp[i])) ? snap.info.massBound : snap.info.massFluid);
-        PointInterpolator interp(kernel, set);
+            mass[i] = static_cast<float>(isBoundary(lookup.typeOf(snap.idp[i])) ? snap.info.massBound : snap.info.massFluid);
         interp.setParticles(snap, members, mass);
         const long np = static_cast<long>(points.size());
 #pragma omp parallel for schedule(dynamic, 64)

@@ -4,6 +4,8 @@
 
 #include <Eigen/Dense>
 
+#include "large_buffer.h"
+
 namespace coast::post {
 
 void PointInterpolator::setParticles(const PartSnapshot& snap, const std::vector<uint32_t>& members,
@@ -11,8 +13,10 @@ void PointInterpolator::setParticles(const PartSnapshot& snap, const std::vector
     snap_ = &snap;
     mass_ = &mass;
     const EquationOfState eos = EquationOfState::of(snap.info);
-    press_.resize(snap.size());
-    for (uint32_t i : members) press_[i] = eos.pressure(snap.rhop[i]);
+    if (set_.pressure) {
+        resizeLarge(press_, snap.size());
+        for (uint32_t i : members) press_[i] = eos.pressure(snap.rhop[i]);
+    }
     grid_.build(snap.pos, members, kernel_.support());
 }
 
@@ -28,7 +32,7 @@ KernelSums PointInterpolator::sums(const std::array<double, 3>& p) const {
         for (int k = 0; k < 3; ++k) s.vel[k] += vw * v[k];
         s.velMag += vw * std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
         s.rhop += vw * rho;
-        s.press += vw * press_[j];
+        if (set_.pressure) s.press += vw * press_[j];
         ++s.neighbours;
     });
     return s;
@@ -71,7 +75,7 @@ bool PointInterpolator::linearFit(const std::array<double, 3>& p, PointValues& v
         const float* vel = &snap_->vel[3 * size_t(j)];
         Eigen::Matrix<double, 1, 6> f;
         f << vel[0], vel[1], vel[2], std::sqrt(double(vel[0]) * vel[0] + double(vel[1]) * vel[1] + double(vel[2]) * vel[2]),
-            snap_->rhop[j], press_[j];
+            snap_->rhop[j], set_.pressure ? press_[j] : 0.0f;
         rhs += vw * b * f;
     });
     if (set_.twoD) m(2, 2) = 1;  // y row unused in 2-D: keep the matrix regular

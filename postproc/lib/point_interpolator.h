@@ -40,12 +40,14 @@ struct InterpolationSettings {
     double dummy = 0;
     Correction correction = Correction::Shepard;
     bool twoD = false;        // the linear fit then ignores y
+    bool pressure = true;     // false: pressures are neither computed nor interpolated (press stays 0)
 };
 
 class PointInterpolator {
 public:
     PointInterpolator(SphKernel kernel, InterpolationSettings s) : kernel_(kernel), set_(s) {}
-    // Uses the snapshot's particles listed in `members`; mass per particle from their type.
+    // Uses the snapshot's particles listed in `members`; mass per particle from their type. Called once per
+    // part on the same interpolator, it reuses its buffers (no allocation after the first part).
     void setParticles(const PartSnapshot& snap, const std::vector<uint32_t>& members, const std::vector<float>& mass);
 
     KernelSums sums(const std::array<double, 3>& p) const;
