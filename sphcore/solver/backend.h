@@ -27,6 +27,8 @@ public:
     // then made current so the run can exclude or report it.
     virtual bool flagExclusions() = 0;
     virtual void toHost() = 0;
+    // Makes current on the host what a Part file holds (idp, pos, vel, rho); the rest may stay stale.
+    virtual void toHostForOutput() { toHost(); }
     virtual void fromHost() = 0;
     virtual size_t bytesPerParticle() const = 0;
 };

@@ -91,35 +91,59 @@ void PartWriter::queueExcluded(uint32_t idp, const Vec3d& p, const Vec3f& v, flo
     pending_.motive.push_back(uint8_t(why));
 }
 
-void PartWriter::writePart(uint32_t cpart, double time, uint32_t step, const ParticleState& s, double dtMean,
-                           double dtMin, double dtMax, double wallTime) {
+PartWriter::~PartWriter() {
+    if (worker_.joinable()) worker_.join();
+}
+
+void PartWriter::finish() {
+    if (worker_.joinable()) worker_.join();
+    if (error_) {
+        std::exception_ptr e = error_;
+        error_ = nullptr;
+        try {
+            std::rethrow_exception(e);
+        } catch (const std::exception& x) {
+            throw OutputError(std::string("writing the output failed: ") + x.what());
+        }
+    }
+}
+
+void PartWriter::capture(PartJob& job, const ParticleState& s) const {
     const size_t n = s.n;
-    idp_.assign(s.idp.begin(), s.idp.begin() + long(n));
-    vel_.resize(3 * n);
-    rho_.assign(s.rho.begin(), s.rho.begin() + long(n));
+    job.idp.assign(s.idp.begin(), s.idp.begin() + long(n));
+    job.vel.resize(3 * n);
+    job.rho.assign(s.rho.begin(), s.rho.begin() + long(n));
+    const bool dbl = lc_.config.savePosDouble;
+    job.posd.resize(dbl ? 3 * n : 0);
+    job.posf.resize(dbl ? 0 : 3 * n);
     Vec3d lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-    bool dbl = lc_.config.savePosDouble;
-    posd_.resize(dbl ? 3 * n : 0);
-    posf_.resize(dbl ? 0 : 3 * n);
     for (size_t i = 0; i < n; ++i) {
         const Vec3d& p = s.pos[i];
-        if (dbl) { posd_[3 * i] = p.x; posd_[3 * i + 1] = p.y; posd_[3 * i + 2] = p.z; }
-        else { posf_[3 * i] = float(p.x); posf_[3 * i + 1] = float(p.y); posf_[3 * i + 2] = float(p.z); }
-        vel_[3 * i] = s.vel[i].x;
-        vel_[3 * i + 1] = s.vel[i].y;
-        vel_[3 * i + 2] = s.vel[i].z;
+        if (dbl) { job.posd[3 * i] = p.x; job.posd[3 * i + 1] = p.y; job.posd[3 * i + 2] = p.z; }
+        else { job.posf[3 * i] = float(p.x); job.posf[3 * i + 1] = float(p.y); job.posf[3 * i + 2] = float(p.z); }
+        job.vel[3 * i] = s.vel[i].x;
+        job.vel[3 * i + 1] = s.vel[i].y;
+        job.vel[3 * i + 2] = s.vel[i].z;
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
-    PartState st;
+    job.st.domainMin = {lo.x, lo.y, lo.z};
+    job.st.domainMax = {hi.x, hi.y, hi.z};
+}
+
+void PartWriter::writePart(uint32_t cpart, double time, uint32_t step, const ParticleState& s, double dtMean,
+                           double dtMin, double dtMax, double wallTime) {
+    PartJob& job = spare_;
+    capture(job, s);
+    job.cpart = cpart;
+    PartState& st = job.st;
     st.cpart = cpart;
     st.timeStep = time;
-    st.npok = uint32_t(n);
+    st.npok = uint32_t(s.n);
     st.nout = excludedSinceLastPart();
     st.step = step;
-    st.domainMin = {lo.x, lo.y, lo.z};
-    st.domainMax = {hi.x, hi.y, hi.z};
     st.npTotal = root_.caseNp;
+    st.extra.clear();
     auto extraD = [&](const char* name, double v) {
         bi4::Item tmp;
         tmp.set(name, v);
@@ -128,59 +152,74 @@ void PartWriter::writePart(uint32_t cpart, double time, uint32_t step, const Par
     extraD("dtmean", dtMean);
     extraD("dtmin", dtMin);
     extraD("dtmax", dtMax);
-    PartState info = st;
-    info.runTime = wallTime;
-    writePartDataFile(dir_ + "/" + partFileName(cpart), root_, st,
-                      PartArraysView{idp_, posd_, posf_, vel_, rho_});
-    if (csv_) writeCsv(cpart);
-    if (!vtkDir_.empty()) writeVtk(cpart);
-    PartRootInfo headRoot = root_;
-    appendPartInfo(dir_ + "/PartInfo.ibi4", headRoot, info);
-    if (!pending_.idp.empty() || cpart == lc_.partStart) {
-        // The first part creates PartOut_000 (head only when nothing is excluded yet), as the solver does.
-        std::string path = dir_ + "/" + partOutFileName(0);
-        if (!pending_.idp.empty()) {
-            pending_.cpart = cpart;
-            pending_.timeStep = time;
-            appendPartOut(path, outHead_, pending_, dbl);
-        } else if (!std::filesystem::exists(path)) {
-            createPartOut(path, outHead_);
+    job.info = st;
+    job.info.runTime = wallTime;
+    // The first part creates PartOut_000 (head only when nothing is excluded yet), as the solver does.
+    job.touchOut = !pending_.idp.empty() || cpart == lc_.partStart;
+    job.out = std::move(pending_);
+    job.out.cpart = cpart;
+    job.out.timeStep = time;
+    pending_ = PartOutRecord{};
+    finish();  // the previous part, if still being written
+    std::swap(spare_, inFlight_);
+    worker_ = std::thread([this] {
+        try {
+            write(inFlight_);
+        } catch (...) {
+            error_ = std::current_exception();
         }
-        pending_ = PartOutRecord{};
+    });
+}
+
+void PartWriter::write(const PartJob& job) const {
+    const bool dbl = lc_.config.savePosDouble;
+    writePartDataFile(dir_ + "/" + partFileName(job.cpart), root_, job.st,
+                      PartArraysView{job.idp, job.posd, job.posf, job.vel, job.rho});
+    if (csv_) writeCsv(job);
+    if (!vtkDir_.empty()) writeVtk(job);
+    PartRootInfo headRoot = root_;
+    appendPartInfo(dir_ + "/PartInfo.ibi4", headRoot, job.info);
+    if (job.touchOut) {
+        std::string path = dir_ + "/" + partOutFileName(0);
+        if (!job.out.idp.empty()) appendPartOut(path, outHead_, job.out, dbl);
+        else if (!std::filesystem::exists(path)) createPartOut(path, outHead_);
     }
 }
 
-void PartWriter::writeVtk(uint32_t cpart) const {
+void PartWriter::writeVtk(const PartJob& job) const {
     std::filesystem::create_directories(vtkDir_);
-    const size_t n = idp_.size();
+    const size_t n = job.idp.size();
     PointCloud cloud;
     cloud.pos.resize(3 * n);
-    for (size_t i = 0; i < 3 * n; ++i) cloud.pos[i] = lc_.config.savePosDouble ? float(posd_[i]) : posf_[i];
+    for (size_t i = 0; i < 3 * n; ++i) cloud.pos[i] = lc_.config.savePosDouble ? float(job.posd[i]) : job.posf[i];
     std::vector<uint8_t> type(n);
     for (size_t i = 0; i < n; ++i) {
-        const MkBlock* b = lc_.blocks.findById(idp_[i]);
+        const MkBlock* b = lc_.blocks.findById(job.idp[i]);
         type[i] = uint8_t(b ? b->type : ParticleType::Fluid);
     }
-    cloud.fields.push_back({"Idp", "", 1, idp_});
-    cloud.fields.push_back({"Vel", "m/s", 3, vel_});
-    cloud.fields.push_back({"Rho", "kg/m^3", 1, rho_});
+    cloud.fields.push_back({"Idp", "", 1, job.idp});
+    cloud.fields.push_back({"Vel", "m/s", 3, job.vel});
+    cloud.fields.push_back({"Rho", "kg/m^3", 1, job.rho});
     cloud.fields.push_back({"Type", "", 1, std::move(type)});
-    writeLegacyVtk(partSeriesName(vtkDir_ + "/PartVtk", cpart, ".vtk"), cloud);
+    writeLegacyVtk(partSeriesName(vtkDir_ + "/PartVtk", job.cpart, ".vtk"), cloud);
 }
 
-void PartWriter::writeCsv(uint32_t cpart) const {
-    AtomicFile f(partSeriesName(dir_ + "/PartCsv", cpart, ".csv"));
+void PartWriter::writeCsv(const PartJob& job) const {
+    AtomicFile f(partSeriesName(dir_ + "/PartCsv", job.cpart, ".csv"));
     const bool dbl = lc_.config.savePosDouble;
     f.write("Pos.x [m];Pos.y [m];Pos.z [m];Idp;Vel.x [m/s];Vel.y [m/s];Vel.z [m/s];Rho [kg/m^3];Type;\n");
     char line[256];
-    for (size_t i = 0; i < idp_.size(); ++i) {
-        const MkBlock* b = lc_.blocks.findById(idp_[i]);
+    const auto& pd = job.posd;
+    const auto& pf = job.posf;
+    const auto& v = job.vel;
+    for (size_t i = 0; i < job.idp.size(); ++i) {
+        const MkBlock* b = lc_.blocks.findById(job.idp[i]);
         unsigned type = b ? unsigned(b->type) : 3u;
-        int n = dbl ? std::snprintf(line, sizeof line, "%20.12E;%20.12E;%20.12E;", posd_[3 * i], posd_[3 * i + 1], posd_[3 * i + 2])
-                    : std::snprintf(line, sizeof line, "%15.7E;%15.7E;%15.7E;", double(posf_[3 * i]), double(posf_[3 * i + 1]),
-                                    double(posf_[3 * i + 2]));
-        n += std::snprintf(line + n, sizeof line - size_t(n), "%u;%15.7E;%15.7E;%15.7E;%15.7E;%u;\n", idp_[i],
-                           double(vel_[3 * i]), double(vel_[3 * i + 1]), double(vel_[3 * i + 2]), double(rho_[i]), type);
+        int n = dbl ? std::snprintf(line, sizeof line, "%20.12E;%20.12E;%20.12E;", pd[3 * i], pd[3 * i + 1], pd[3 * i + 2])
+                    : std::snprintf(line, sizeof line, "%15.7E;%15.7E;%15.7E;", double(pf[3 * i]), double(pf[3 * i + 1]),
+                                    double(pf[3 * i + 2]));
+        n += std::snprintf(line + n, sizeof line - size_t(n), "%u;%15.7E;%15.7E;%15.7E;%15.7E;%u;\n", job.idp[i],
+                           double(v[3 * i]), double(v[3 * i + 1]), double(v[3 * i + 2]), double(job.rho[i]), type);
         f.write(line, size_t(n));
     }
     f.commit();

@@ -188,7 +188,7 @@ RunSummary Simulation::run() {
                 ++part;
                 double wall = std::chrono::duration<double>(clock::now() - t0).count();
                 uint32_t nout = writer_->excludedSinceLastPart();
-                backend_->toHost();
+                backend_->toHostForOutput();
                 writer_->writePart(part, time_, uint32_t(stepCount_), s_, dtSum / double(dtCount), dtLo, dtHi, wall);
                 double done = (time_ - simStart) / std::max(c_.timeMax - simStart, 1e-30);
                 double eta = done > 0 ? wall * (1 - done) / done : 0;
@@ -200,7 +200,7 @@ RunSummary Simulation::run() {
             }
         }
     } catch (const std::runtime_error& e) {
-        if (dynamic_cast<const FormatError*>(&e)) throw;
+        if (dynamic_cast<const FormatError*>(&e) || dynamic_cast<const OutputError*>(&e)) throw;
         sum.unstable = true;
         sum.stopReason = e.what();
         L.line(std::string("*** RUN STOPPED: ") + e.what());
@@ -209,6 +209,7 @@ RunSummary Simulation::run() {
         writer_->writePart(++part, time_, uint32_t(stepCount_), s_, 0, 0, 0, 0);
         L.printf("Last state saved as Part_%04u", part);
     }
+    writer_->finish();
     double loopSeconds = std::chrono::duration<double>(clock::now() - loopStart).count();
     sum.steps = stepCount_ - lc_.stepStart;
     sum.parts = part - lc_.partStart + (opt_.partBegin.empty() ? 1 : 0);
