@@ -84,12 +84,14 @@ int run(const ToolOptions& opt) {
     std::vector<PvdEntry> pvd;
     Progress progress("partvtk", parts.size(), opt.has("quiet"));
     std::vector<uint32_t> keep;
-    // Three stages overlap: the prefetcher reads part i+1, this thread selects and converts part i, and a
-    // writer task writes part i-1. Two clouds: one being filled while the writer has the other.
+    // The stages overlap: the prefetcher reads part i+1, this thread selects and converts part i, and two
+    // writer tasks write part i-1 (.vtk and .csv in one, the .vtp, whose LZ4 compression is the biggest
+    // cost, in the other). Two clouds: one being filled while the writers have the other.
     PointCloud clouds[2];
     std::vector<char> swapBuffer;  // the legacy writer's
     VtpCache vtpCache;
-    std::future<void> writing;  // declared after `outputs`, so a failed run waits for it before removing files
+    std::future<void> writing;
+    std::shared_future<void> writingVtp;  // shared: the other writer task waits on its own copy  // after `outputs`: a failed run waits for them before removing files
     for (size_t i = 0; i < parts.size(); ++i) {
         const PartSnapshot& snap = i == 0 ? first : reader.next();
         filter.select(snap, blocks, keep);
@@ -110,16 +112,21 @@ int run(const ToolOptions& opt) {
             csv = partSeriesName(csvStem, parts[i].cpart, ".csv");
             files.push_back(csv);
         }
-        if (writing.valid()) writing.get();  // part i-1 written (its error surfaces here)
+        if (writingVtp.valid()) writingVtp.get();  // part i-1 written (its errors surface here)
+        if (writing.valid()) writing.get();
         for (const auto& f : files) outputs.add(f);  // removed if the run fails, even half-written ones
         const std::string done = partFileName(parts[i].cpart) + ", " + std::to_string(keep.size()) + " particles";
-        writing = std::async(std::launch::async, [&, vtk, vtp, csv, done, i, c = &cloud] {
+        writingVtp = {};
+        if (!vtp.empty())
+            writingVtp = std::async(std::launch::async, [&, vtp, c = &cloud] { writeVtp(vtp, *c, vtpCache); }).share();
+        writing = std::async(std::launch::async, [&, vtk, csv, done, i, c = &cloud, vtpDone = writingVtp] {
             if (!vtk.empty()) writeLegacyVtkStreamed(vtk, *c, swapBuffer);
-            if (!vtp.empty()) writeVtp(vtp, *c, vtpCache);
             if (!csv.empty()) writeParticleCsv(csv, *c);
+            if (vtpDone.valid()) vtpDone.wait();  // the part is done when its .vtp is
             progress.step(i + 1, done);
         });
     }
+    if (writingVtp.valid()) writingVtp.get();
     if (writing.valid()) writing.get();
     if (!vtkPath.empty() && xml) {
         writePvd(vtkStem + ".pvd", pvd);

@@ -84,7 +84,9 @@ private:
 }  // namespace
 
 struct VtpCache::Verts {
-    vtkSmartPointer<vtkCellArray> cells;
+    // For one particle count: the polydata with its vertex cells (VTK's writer asks for every cell's
+    // type, which builds a map of the cells once per polydata: kept, it is not rebuilt for every part).
+    vtkSmartPointer<vtkPolyData> poly;
     vtkIdType np = -1;
 };
 
@@ -104,7 +106,7 @@ void writeVtp(const std::string& path, const PointCloud& c, VtpCache& cache) {
     vtkNew<vtkPoints> pts;
     pts->SetData(xyz);
     // One vertex per point (offsets 0..np, connectivity 0..np-1), built once per particle count.
-    if (cache.verts_->np != np || !cache.verts_->cells) {
+    if (cache.verts_->np != np || !cache.verts_->poly) {
         vtkNew<vtkIdTypeArray> offsets, conn;
         offsets->SetNumberOfValues(np + 1);
         conn->SetNumberOfValues(np);
@@ -112,14 +114,15 @@ void writeVtp(const std::string& path, const PointCloud& c, VtpCache& cache) {
         vtkIdType* k = conn->GetPointer(0);
         for (vtkIdType i = 0; i < np; ++i) o[i] = k[i] = i;
         o[np] = np;
-        auto cells = vtkSmartPointer<vtkCellArray>::New();
+        vtkNew<vtkCellArray> cells;
         cells->SetData(offsets, conn);
-        cache.verts_->cells = cells;
+        cache.verts_->poly = vtkSmartPointer<vtkPolyData>::New();
+        cache.verts_->poly->SetVerts(cells);
         cache.verts_->np = np;
     }
-    vtkNew<vtkPolyData> poly;
+    vtkPolyData* poly = cache.verts_->poly;
     poly->SetPoints(pts);
-    poly->SetVerts(cache.verts_->cells);
+    poly->GetPointData()->Initialize();  // the previous part's arrays out
     for (const auto& f : c.fields) poly->GetPointData()->AddArray(toVtk(f));
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetInputData(poly);
@@ -129,7 +132,10 @@ void writeVtp(const std::string& path, const PointCloud& c, VtpCache& cache) {
     // Straight to a file: an output string grows by reallocation, copying the whole file several times.
     TempName tmp(path);
     w->SetFileName(tmp.tmp().c_str());
-    if (!w->Write()) throw FormatError(path, "", "VTK could not write the PolyData");
+    const bool ok = w->Write();
+    poly->SetPoints(nullptr);  // the cloud's memory is not VTK's to keep
+    poly->GetPointData()->Initialize();
+    if (!ok) throw FormatError(path, "", "VTK could not write the PolyData");
     tmp.commit();
 }
 
