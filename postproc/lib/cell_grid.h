@@ -48,6 +48,7 @@ private:
     std::vector<uint32_t> begin_;   // per cell, first slot in sorted_ (size cells+1)
     std::vector<uint32_t> sorted_;  // particle indices by cell
     std::vector<uint32_t> fill_;    // build's cursor per cell, kept so a rebuild allocates nothing
+    std::vector<uint32_t> cellOfMember_;  // build's cell of each member
 };
 
 }  // namespace coast::post
