@@ -11,6 +11,7 @@ add_executable(coast_postproc_tests
   measuretool_test.cpp
   runup_test.cpp
   isosurface_test.cpp
+  output_speed_test.cpp
 )
 target_include_directories(coast_postproc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coast_postproc_tests PRIVATE coast_postproc coast_test_support ${VTK_LIBRARIES} GTest::gtest_main)
@@ -35,3 +36,8 @@ if(PVPYTHON_PROGRAM AND EXISTS "${COAST_REF_DATA}")
   set_tests_properties(postproc.paraview.legacy_vtk postproc.paraview.vtp postproc.paraview.pvd
     PROPERTIES FIXTURES_REQUIRED pv_files TIMEOUT 120)
 endif()
+
+# Data generator and read timer of bench/postproc_bench.sh (not a test).
+add_executable(coast_postproc_bench_data postproc_bench_data.cpp synthetic_data.cpp)
+target_include_directories(coast_postproc_bench_data PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(coast_postproc_bench_data PRIVATE coast_postproc)
