@@ -1,17 +1,43 @@
 #include "legacy_vtk_stream.h"
 
+#include <unistd.h>
+
 #include <bit>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
 
 #include "coast/atomic_file.h"
+#include "coast/error.h"
 
 namespace coast::post {
 
 namespace {
 
 constexpr size_t kBlock = size_t(1) << 20;  // bytes swapped per write
+
+// Writes to the AtomicFile's descriptor directly: through its FILE every block would be copied once more
+// into the stream's buffer. Nothing goes through the FILE itself (empty when commit() flushes it).
+class RawOut {
+public:
+    explicit RawOut(AtomicFile& f) : f_(f), fd_(::fileno(f.stream())) {}
+    void write(const void* data, size_t n) {
+        const char* p = static_cast<const char*>(data);
+        while (n > 0) {
+            const ssize_t w = ::write(fd_, p, n);
+            if (w < 0 && errno == EINTR) continue;
+            if (w <= 0) throw FormatError(f_.path(), "", std::string("write failed: ") + std::strerror(errno));
+            p += w;
+            n -= static_cast<size_t>(w);
+        }
+    }
+    void write(const std::string& s) { write(s.data(), s.size()); }
+
+private:
+    AtomicFile& f_;
+    int fd_;
+};
 
 template <class T> T byteSwapped(T v) {
     static_assert(std::endian::native == std::endian::little, "big-endian hosts need no swap; not supported");
@@ -28,7 +54,7 @@ template <class T> T byteSwapped(T v) {
 }
 
 // Writes n values big-endian, `make(i)` giving value i, through `scratch` in blocks of kBlock bytes.
-template <class T, class Make> void writeBigEndian(AtomicFile& f, std::vector<char>& scratch, size_t n, Make&& make) {
+template <class T, class Make> void writeBigEndian(RawOut& f, std::vector<char>& scratch, size_t n, Make&& make) {
     const size_t per = kBlock / sizeof(T);
     if (scratch.size() < kBlock) scratch.resize(kBlock);
     T* buf = reinterpret_cast<T*>(scratch.data());
@@ -39,7 +65,7 @@ template <class T, class Make> void writeBigEndian(AtomicFile& f, std::vector<ch
     }
 }
 
-template <class T> void writeArray(AtomicFile& f, std::vector<char>& scratch, const std::vector<T>& v) {
+template <class T> void writeArray(RawOut& f, std::vector<char>& scratch, const std::vector<T>& v) {
     if constexpr (sizeof(T) == 1) {
         f.write(v.data(), v.size());  // bytes need no swap
     } else {
@@ -63,7 +89,8 @@ const char* vtkTypeName(const FieldData& d) {
 void writeLegacyVtkStreamed(const std::string& path, const PointCloud& c, std::vector<char>& scratch) {
     const size_t np = c.size();
     const std::string n = std::to_string(np);
-    AtomicFile f(path);
+    AtomicFile file(path);
+    RawOut f(file);
     f.write("# vtk DataFile Version 3.0\nvtk output\nBINARY\nDATASET POLYDATA\nPOINTS " + n + " float\n");
     if (np > 0) {
         writeArray(f, scratch, c.pos);
@@ -90,7 +117,7 @@ void writeLegacyVtkStreamed(const std::string& path, const PointCloud& c, std::v
             }
         }
     }
-    f.commit();
+    file.commit();
 }
 
 }  // namespace coast::post
