@@ -18,20 +18,26 @@ namespace {
 
 // The field's array as a vector of T sized n, reusing the storage the field had (a cloud rebuilt for
 // every part then allocates, and the kernel zero-fills, nothing after the first part).
-template <class T> std::vector<T>& fieldArray(PointField& f, const char* name, const char* units, int components, size_t n) {
+// sized = false: the array is left as it is (its content is exchanged with the snapshot's afterwards, and
+// keeping its size spares the next read of that buffer a zero-fill).
+template <class T> std::vector<T>& fieldArray(PointField& f, const char* name, const char* units, int components, size_t n,
+                                              bool sized = true) {
     f.name = name;
     f.units = units;
     f.components = components;
     if (!std::holds_alternative<std::vector<T>>(f.data)) f.data = std::vector<T>();
     auto& d = std::get<std::vector<T>>(f.data);
-    resizeLarge(d, n * components);
+    if (sized) resizeLarge(d, n * components);
     return d;
 }
 
 }  // namespace
 
-void buildParticleCloud(const PartSnapshot& s, const CaseBlocks& blocks, const std::vector<uint32_t>& keep,
-                        const std::vector<std::string>& vars, PointCloud& out) {
+namespace {
+
+// take: Idp, Vel and Rhop are left for the caller to exchange (their fields are only named here).
+void build(const PartSnapshot& s, const CaseBlocks& blocks, const std::vector<uint32_t>& keep,
+           const std::vector<std::string>& vars, PointCloud& out, bool take) {
     const size_t n = keep.size();
     const uint32_t* kp = keep.data();
     resizeLarge(out.pos, 3 * n);
@@ -47,15 +53,18 @@ void buildParticleCloud(const PartSnapshot& s, const CaseBlocks& blocks, const s
         const std::string& v = vars[iv];
         PointField& f = out.fields[iv];
         if (v == "idp") {
-            auto& d = fieldArray<uint32_t>(f, "Idp", "", 1, n);
-            for (size_t j = 0; j < n; ++j) d[j] = s.idp[kp[j]];
+            auto& d = fieldArray<uint32_t>(f, "Idp", "", 1, n, !take);
+            if (!take)
+                for (size_t j = 0; j < n; ++j) d[j] = s.idp[kp[j]];
         } else if (v == "vel") {
-            auto& d = fieldArray<float>(f, "Vel", "m/s", 3, n);
-            for (size_t j = 0; j < n; ++j)
-                for (int k = 0; k < 3; ++k) d[3 * j + k] = s.vel[3 * size_t(kp[j]) + k];
+            auto& d = fieldArray<float>(f, "Vel", "m/s", 3, n, !take);
+            if (!take)
+                for (size_t j = 0; j < n; ++j)
+                    for (int k = 0; k < 3; ++k) d[3 * j + k] = s.vel[3 * size_t(kp[j]) + k];
         } else if (v == "rhop") {
-            auto& d = fieldArray<float>(f, "Rhop", "kg/m^3", 1, n);
-            for (size_t j = 0; j < n; ++j) d[j] = s.rhop[kp[j]];
+            auto& d = fieldArray<float>(f, "Rhop", "kg/m^3", 1, n, !take);
+            if (!take)
+                for (size_t j = 0; j < n; ++j) d[j] = s.rhop[kp[j]];
         } else if (v == "mass") {
             auto& d = fieldArray<float>(f, "Mass", "kg", 1, n);
             for (size_t j = 0; j < n; ++j) d[j] = massOf(kp[j]);
@@ -72,6 +81,25 @@ void buildParticleCloud(const PartSnapshot& s, const CaseBlocks& blocks, const s
             auto& d = fieldArray<uint16_t>(f, "Mk", "", 1, n);
             for (size_t j = 0; j < n; ++j) d[j] = static_cast<uint16_t>(lookup.mkOf(s.idp[kp[j]]));
         }
+    }
+}
+
+}  // namespace
+
+void buildParticleCloud(const PartSnapshot& s, const CaseBlocks& blocks, const std::vector<uint32_t>& keep,
+                        const std::vector<std::string>& vars, PointCloud& out) {
+    build(s, blocks, keep, vars, out, false);
+}
+
+void buildParticleCloudTaking(PartSnapshot& s, const CaseBlocks& blocks, const std::vector<uint32_t>& keep,
+                              const std::vector<std::string>& vars, PointCloud& out) {
+    const bool all = keep.size() == s.size();  // keep is increasing, so then keep[j] == j
+    build(s, blocks, keep, vars, out, all);
+    if (!all) return;
+    for (PointField& f : out.fields) {  // resize() above kept each array's capacity: nothing is freed
+        if (f.name == "Idp") std::get<std::vector<uint32_t>>(f.data).swap(s.idp);
+        else if (f.name == "Vel") std::get<std::vector<float>>(f.data).swap(s.vel);
+        else if (f.name == "Rhop") std::get<std::vector<float>>(f.data).swap(s.rhop);
     }
 }
 

@@ -71,7 +71,7 @@ int run(const ToolOptions& opt) {
     std::vector<PartFileRef> parts = series.select(opt.partNumber("first"), opt.partNumber("last"));
     for (const auto& p : parts) PartDataFile::open(p.path);  // headers of every part readable
     PartPrefetcher reader(parts);  // reads part i+1 while part i is written
-    const PartSnapshot& first = reader.next();
+    PartSnapshot& first = reader.next();
     CaseBlocks blocks = CaseBlocks::load(dirData, fileXml, first.info);
     bool wantsMk = std::find(vars.begin(), vars.end(), "mk") != vars.end();
     if ((filter.usesMk() || wantsMk) && !blocks.hasMk())
@@ -93,10 +93,11 @@ int run(const ToolOptions& opt) {
     std::future<void> writing;
     std::shared_future<void> writingVtp;  // shared: the other writer task waits on its own copy  // after `outputs`: a failed run waits for them before removing files
     for (size_t i = 0; i < parts.size(); ++i) {
-        const PartSnapshot& snap = i == 0 ? first : reader.next();
+        PartSnapshot& snap = i == 0 ? first : reader.next();
         filter.select(snap, blocks, keep);
         PointCloud& cloud = clouds[i % 2];  // its previous writer finished before part i-1 was handed over
-        buildParticleCloud(snap, blocks, keep, vars, cloud);
+        buildParticleCloudTaking(snap, blocks, keep, vars, cloud);  // snap's arrays are not this part's after
+        const double time = snap.time;
         std::vector<std::string> files;  // this part's, in the order written
         std::string vtk, vtp, csv;
         if (!vtkPath.empty()) {
@@ -105,7 +106,7 @@ int run(const ToolOptions& opt) {
             if (xml) {
                 vtp = partSeriesName(vtkStem, parts[i].cpart, ".vtp");
                 files.push_back(vtp);
-                pvd.push_back({snap.time, std::filesystem::path(vtp).filename().string()});
+                pvd.push_back({time, std::filesystem::path(vtp).filename().string()});
             }
         }
         if (!csvPath.empty()) {

@@ -11,6 +11,8 @@
 #include "large_buffer.h"
 #include "legacy_vtk_stream.h"
 #include "part_snapshot.h"
+#include "particle_fields.h"
+#include "particle_filter.h"
 #include "test_support.h"
 
 using namespace coast;
@@ -128,4 +130,46 @@ TEST(LargeBuffer, ResizeAndReserveKeepTheVectorUsable) {
     EXPECT_EQ(v.data(), p);
     resizeLarge(v, 10);
     EXPECT_EQ(v.size(), 10u);
+}
+
+TEST(ParticleCloud, TakingTheSnapshotsArraysGivesTheSameCloud) {
+    CaseBlocks b = CaseBlocks::fromBlocks(MkBlockList({{ParticleType::Fixed, 10, 0, 0, 40}, {ParticleType::Fluid, 1, 0, 40, 160}}), "test");
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0, 1);
+    PartSnapshot s;
+    s.info.b = 1e5;
+    s.info.rhop0 = 1000;
+    s.info.gamma = 7;
+    s.info.massBound = 0.5;
+    s.info.massFluid = 0.25;
+    for (uint32_t i = 0; i < 200; ++i) {
+        s.idp.push_back(i);
+        for (int k = 0; k < 3; ++k) {
+            s.pos.push_back(u(rng));
+            s.vel.push_back(u(rng));
+        }
+        s.rhop.push_back(990 + 20 * u(rng));
+    }
+    const std::vector<std::string> vars{"idp", "vel", "rhop", "mass", "press", "vol", "type", "mk"};
+    for (bool all : {true, false}) {
+        SCOPED_TRACE(all ? "every particle kept" : "fluid only");
+        ParticleFilter filter;
+        if (!all) filter.setTypes("-all,+fluid");
+        std::vector<uint32_t> keep;
+        filter.select(s, b, keep);
+        PointCloud plain, taken;
+        buildParticleCloud(s, b, keep, vars, plain);
+        PartSnapshot copy = s;
+        for (int round = 0; round < 3; ++round) {  // the exchanged buffers come back and are refilled
+            buildParticleCloudTaking(copy, b, keep, vars, taken);
+            ASSERT_EQ(taken.pos, plain.pos);
+            ASSERT_EQ(taken.fields.size(), plain.fields.size());
+            for (size_t f = 0; f < plain.fields.size(); ++f) {
+                EXPECT_EQ(taken.fields[f].name, plain.fields[f].name);
+                EXPECT_EQ(taken.fields[f].components, plain.fields[f].components);
+                EXPECT_TRUE(taken.fields[f].data == plain.fields[f].data) << plain.fields[f].name;
+            }
+            copy = s;  // as the next read would
+        }
+    }
 }
