@@ -13,7 +13,7 @@
 # Every figure is per part: the total time of all parts divided by their number, so a tool's start,
 # and the first touch of its buffers, are spread over the parts as in a real run.
 #   read (page cache): the typed reader (postproc's readSnapshot) on the parts just read once (warm)
-#   read (cold)      : the same after dropping these files from the page cache (dd iflag=nocache)
+#   read (cold)      : the same after dropping these files from the page cache (dd iflag=nocache; not on tmpfs)
 #   dd               : NPARTS files of the .vtk's size, without and with fdatasync
 set -euo pipefail
 
@@ -45,7 +45,6 @@ if [[ ! -f $DATA/.bench_stamp || $(cat "$DATA/.bench_stamp") != "$STAMP" ]]; the
     "$GEN" gen "$DATA" "$N" "$NP"
     echo "$STAMP" > "$DATA/.bench_stamp"
 fi
-FSTYPE=$(stat -f -c %T "$OUT")
 say "machine: $(nproc) cores, $(uptime | sed 's/.*load/load/')"
 LOAD_START=$(cut -d' ' -f1-3 /proc/loadavg)
 
@@ -60,11 +59,14 @@ say "read (page cache)"
 "$GEN" read "$DATA" > /dev/null 2>&1
 read -r _ _ T_READ BYTES_IN < <("$GEN" read "$DATA" 2>/dev/null)
 row "read (page cache)" "$T_READ" "$BYTES_IN"
-say "read (cold: files dropped from the page cache)"
-for f in "$DATA"/Part_*.bi4; do dd if="$f" iflag=nocache count=0 status=none; done
-read -r _ _ T_COLD _ < <("$GEN" read "$DATA" 2>/dev/null)
-row "read (cold)" "$T_COLD" "$BYTES_IN"
-cat "$DATA"/Part_*.bi4 > /dev/null  # warm again for the tools
+FSTYPE=$(stat -f -c %T "$DATA")
+if [[ $FSTYPE != tmpfs && $FSTYPE != ramfs ]]; then  # tmpfs files live in the page cache: no cold read
+    say "read (cold: files dropped from the page cache)"
+    for f in "$DATA"/Part_*.bi4; do dd if="$f" iflag=nocache count=0 status=none; done
+    read -r _ _ T_COLD _ < <("$GEN" read "$DATA" 2>/dev/null)
+    row "read (cold)" "$T_COLD" "$BYTES_IN"
+    cat "$DATA"/Part_*.bi4 > /dev/null  # warm again for the tools
+fi
 
 POINTS=$(awk -v np="$NP" 'BEGIN { L = exp(log(np) / 3) * 0.01;
     printf "ptls[x=%g:%g:25,y=%g:%g:20,z=%g:%g:10]", 0.1 * L, 0.8 * L / 25, 0.1 * L, 0.8 * L / 20, 0.1 * L, 0.8 * L / 10 }')
