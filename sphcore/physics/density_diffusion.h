@@ -10,7 +10,7 @@ namespace coast::sph {
 struct NoDensityDiffusion {
     static constexpr bool kActive = false;
     static constexpr bool kWithBoundary = false;
-    COAST_HD float term(float, float, float, float, float, float) const { return 0.f; }
+    COAST_HD float term(float, float, float, float, float, float, float) const { return 0.f; }
 };
 
 // Molteni & Colagrossi (2009).
@@ -18,8 +18,9 @@ struct MolteniDiffusion {
     static constexpr bool kActive = true;
     static constexpr bool kWithBoundary = false;
     float coef = 0;  // delta * h * c0
-    COAST_HD float term(float rhoA, float rhoB, float /*dz*/, float fac, float massB, float r2overR2eta) const {
-        return coef * 2.f * (rhoA - rhoB) * fac * r2overR2eta * massB / rhoB;
+    COAST_HD float term(float rhoA, float rhoB, float invRhoB, float /*dz*/, float fac, float massB,
+                        float r2overR2eta) const {
+        return coef * 2.f * (rhoA - rhoB) * fac * r2overR2eta * massB * invRhoB;
     }
 };
 
@@ -32,10 +33,26 @@ template <bool WithBoundary> struct FourtakasDiffusion {
     float rho0 = 1000;
     float rho0gOverB = 0;  // rho0 |g| / B
     float invGamma = 1.f / 7.f;
-    COAST_HD float term(float rhoA, float rhoB, float dz, float fac, float massB, float r2overR2eta) const {
-        // rho^H_a - rho^H_b for a at depth dz below b (dz < 0 means a is lower).
-        float hyd = rho0 * (powf(1.f - rho0gOverB * dz, invGamma) - 1.f);
-        return coef * 2.f * ((rhoA - rhoB) - hyd) * fac * r2overR2eta * massB / rhoB;
+    float c2 = 0, c3 = 0, c4 = 0;  // binomial coefficients of (1+u)^(1/gamma)
+
+    static FourtakasDiffusion make(float coef, float rho0, float rho0gOverB, float invGamma) {
+        FourtakasDiffusion d{coef, rho0, rho0gOverB, invGamma};
+        const double k = invGamma;
+        d.c2 = float(k * (k - 1) / 2);
+        d.c3 = float(k * (k - 1) * (k - 2) / 6);
+        d.c4 = float(k * (k - 1) * (k - 2) * (k - 3) / 24);
+        return d;
+    }
+    // rho^H_a - rho^H_b = rho0 ((1 + u)^(1/gamma) - 1), u = -rho0 g dz / B, for a at height dz above b. Within
+    // a kernel support |u| is ~1e-3, where four terms of the binomial series are exact to float rounding.
+    COAST_HD float hydrostaticDifference(float dz) const {
+        const float u = -rho0gOverB * dz;
+        if (u > -0.05f && u < 0.05f) return rho0 * u * (invGamma + u * (c2 + u * (c3 + u * c4)));
+        return rho0 * (powf(1.f + u, invGamma) - 1.f);
+    }
+    COAST_HD float term(float rhoA, float rhoB, float invRhoB, float dz, float fac, float massB,
+                        float r2overR2eta) const {
+        return coef * 2.f * ((rhoA - rhoB) - hydrostaticDifference(dz)) * fac * r2overR2eta * massB * invRhoB;
     }
 };
 

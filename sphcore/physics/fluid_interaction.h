@@ -22,26 +22,30 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
     // Fluid particle a gathers from neighbour b (fluid or boundary); dr = r_a - r_b, dv = v_a - v_b.
     COAST_HD void fluidFrom(Vec3f dr, float r2, Vec3f dv, float rhoA, float pA, float rhoB, float pB, float massB,
                             bool bIsBoundary, InteractionSums& s) const {
-        float r = sqrtf(r2);
-        float fac = kernel.fac(r);
-        float prs = (pA + pB) / (rhoA * rhoB);
-        if constexpr (Kernel::kTensileCorrection) prs += tensile(r, rhoA, pA, rhoB, pB);
+        // One reciprocal square root and two reciprocals serve every term of the pair.
+        const float invR = reciprocalSqrt(r2), r = r2 * invR;
+        const float invRhoB = 1.f / rhoB, invR2eta = 1.f / (r2 + eta2);
+        float w = 0.f, fac;
+        if constexpr (Kernel::kTensileCorrection) kernel.wAndFac(r, invR, w, fac);
+        else fac = kernel.fac(r, invR);
+        float prs = (pA + pB) / rhoA * invRhoB;
+        if constexpr (Kernel::kTensileCorrection) prs += tensile(w, rhoA, pA, invRhoB, pB);
         s.ace += (-massB * prs * fac) * dr;
-        s.ace += visco.accel(dr, r2, dv, rhoA, rhoB, massB, fac, bIsBoundary);
-        float dvdr = dot(dv, dr);
+        const float dvdr = dot(dv, dr);
+        s.ace += visco.accel(dr, r2, dv, dvdr, invR2eta, rhoA, rhoB, massB, fac, bIsBoundary);
         s.arho += massB * dvdr * fac;
         if constexpr (Diffusion::kActive) {
             if (!bIsBoundary || Diffusion::kWithBoundary)
-                s.arho += diffusion.term(rhoA, rhoB, dr.z, fac, massB, r2 / (r2 + eta2));
+                s.arho += diffusion.term(rhoA, rhoB, invRhoB, dr.z, fac, massB, r2 * invR2eta);
         }
-        float vdt = h * dvdr / (r2 + eta2);
+        float vdt = h * dvdr * invR2eta;
         s.viscdt = vdt > s.viscdt ? vdt : s.viscdt;
     }
 
     // Dynamic boundary particle a (Crespo et al. 2007) gathers continuity from fluid neighbour b.
     COAST_HD void boundaryFrom(Vec3f dr, float r2, Vec3f dv, float massB, InteractionSums& s) const {
-        float r = sqrtf(r2);
-        float fac = kernel.fac(r);
+        const float invR = reciprocalSqrt(r2), r = r2 * invR;
+        float fac = kernel.fac(r, invR);
         float dvdr = dot(dv, dr);
         s.arho += massB * dvdr * fac;
         float vdt = h * dvdr / (r2 + eta2);
@@ -49,10 +53,10 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
     }
 
     // Monaghan (2000) artificial pressure against tensile instability: R (W/W(dp))^4.
-    COAST_HD float tensile(float r, float rhoA, float pA, float rhoB, float pB) const {
+    COAST_HD float tensile(float w, float rhoA, float pA, float invRhoB, float pB) const {
         float ra = pA / (rhoA * rhoA) * (pA > 0.f ? 0.01f : -0.2f);
-        float rb = pB / (rhoB * rhoB) * (pB > 0.f ? 0.01f : -0.2f);
-        float f = kernel.w(r) * kernel.invWdp;
+        float rb = pB * invRhoB * invRhoB * (pB > 0.f ? 0.01f : -0.2f);
+        float f = w * kernel.invWdp;
         f *= f;
         return (ra + rb) * f * f;
     }

@@ -6,12 +6,14 @@ namespace coast::sph {
 // Cubic spline kernel (Monaghan & Lattanzio 1985), support 2h; constants per formats spec §4.8.
 template <class Real> struct CubicSplineKernelT {
     Real h = 0, alpha = 0;  // alpha = 10/(7 pi h^2) in 2-D, 1/(pi h^3) in 3-D
+    Real invH = 0;
     Real invWdp = 0;        // 1/W(2h/3): normalises the tensile correction
 
     static CubicSplineKernelT make(double h, bool twoD) {
         constexpr double pi = 3.14159265358979323846;
         CubicSplineKernelT k;
         k.h = Real(h);
+        k.invH = Real(1.0 / h);
         k.alpha = Real(twoD ? 10.0 / (7.0 * pi * h * h) : 1.0 / (pi * h * h * h));
         k.invWdp = Real(1) / k.w(Real(2.0 * h / 3.0));
         return k;
@@ -29,6 +31,23 @@ template <class Real> struct CubicSplineKernelT {
         if (q <= Real(1)) return aa * (-Real(3) * q + Real(2.25) * q * q) / r;
         if (q <= Real(2)) { Real t = Real(2) - q; return -Real(0.75) * aa * t * t / r; }
         return Real(0);
+    }
+    // Both at once from r and 1/r (one branch, no division), for the pair loop.
+    COAST_HD void wAndFac(Real r, Real invR, Real& w, Real& fac) const {
+        Real q = r * invH;
+        if (q <= Real(1)) {
+            w = alpha * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q);
+            fac = alpha * invH * (-Real(3) * q + Real(2.25) * q * q) * invR;
+        } else {
+            Real t = Real(2) - q;
+            w = Real(0.25) * alpha * t * t * t;
+            fac = -Real(0.75) * alpha * invH * t * t * invR;
+        }
+    }
+    COAST_HD Real fac(Real r, Real invR) const {
+        Real w, f;
+        wAndFac(r, invR, w, f);
+        return f;
     }
     static constexpr bool kTensileCorrection = true;
 };

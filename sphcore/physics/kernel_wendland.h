@@ -7,12 +7,15 @@ namespace coast::sph {
 template <class Real> struct WendlandKernelT {
     Real h = 0, alpha = 0;  // 7/(4 pi h^2) in 2-D, 21/(16 pi h^3) in 3-D
     Real invWdp = 0;
+    Real invH = 0, facCoef = 0;  // 1/h, -5 alpha / h^2
 
     static WendlandKernelT make(double h, bool twoD) {
         constexpr double pi = 3.14159265358979323846;
         WendlandKernelT k;
         k.h = Real(h);
         k.alpha = Real(twoD ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h));
+        k.invH = Real(1.0 / h);
+        k.facCoef = Real(-5.0 * double(k.alpha) / (h * h));
         k.invWdp = Real(1) / k.w(Real(2.0 * h / 3.0));
         return k;
     }
@@ -28,6 +31,16 @@ template <class Real> struct WendlandKernelT {
         if (q >= Real(2)) return Real(0);
         Real t = Real(1) - Real(0.5) * q;
         return -Real(5) * alpha / (h * h) * t * t * t;
+    }
+    COAST_HD Real fac(Real r, Real /*invR*/) const {
+        Real q = r * invH;
+        if (q >= Real(2)) return Real(0);
+        Real t = Real(1) - Real(0.5) * q;
+        return facCoef * t * t * t;
+    }
+    COAST_HD void wAndFac(Real r, Real invR, Real& w, Real& f) const {
+        f = fac(r, invR);
+        w = this->w(r);
     }
     static constexpr bool kTensileCorrection = false;
 };

@@ -32,9 +32,9 @@ template <class Use> auto dispatchInteraction(const SimConfig& c, Use&& use) {
         switch (c.diffusion) {
             case DiffusionKind::Molteni: return finish(kernel, visco, MolteniDiffusion{coef});
             case DiffusionKind::Fourtakas:
-                return finish(kernel, visco, FourtakasDiffusion<false>{coef, float(c.rho0), rho0gOverB, invGamma});
+                return finish(kernel, visco, FourtakasDiffusion<false>::make(coef, float(c.rho0), rho0gOverB, invGamma));
             case DiffusionKind::FourtakasFull:
-                return finish(kernel, visco, FourtakasDiffusion<true>{coef, float(c.rho0), rho0gOverB, invGamma});
+                return finish(kernel, visco, FourtakasDiffusion<true>::make(coef, float(c.rho0), rho0gOverB, invGamma));
             default: return finish(kernel, visco, NoDensityDiffusion{});
         }
     };

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "physics/density_diffusion.h"
 #include "physics/tait_eos.h"
 #include "physics/time_step.h"
 
@@ -25,4 +28,17 @@ TEST(TimeStep, DualSPHysicsLimits) {
     EXPECT_NEAR(variableTimeStep(l, 1e5, 0, 0), 0.2 * std::sqrt(0.034641 / 1e5), 1e-9);
     // Never below DtMin.
     EXPECT_EQ(variableTimeStep(l, 1e12, 0, 0), 5.2e-5);
+}
+
+TEST(FourtakasDiffusion, HydrostaticDifferenceMatchesThePowerLaw) {
+    // rho0 ((1 - rho0 g dz / B)^(1/gamma) - 1) in double, against the float series/power used per pair:
+    // the dam break (B = 168171) and the forest flume (cs0 90.8 m/s) over +-2h and far beyond the series' range.
+    for (double b : {168171.43, 1000 * 90.8 * 90.8 / 7}) {
+        auto d = coast::sph::FourtakasDiffusion<false>::make(1.f, 1000.f, float(1000 * 9.81 / b), 1.f / 7.f);
+        for (double dz : {-10.0, -3.0, -0.35, -0.03, -1e-3, -1e-5, 1e-5, 1e-3, 0.03, 0.35, 3.0, 10.0}) {
+            const double exact = 1000 * (std::pow(1 - 1000 * 9.81 / b * dz, 1 / 7.0) - 1);
+            EXPECT_NEAR(d.hydrostaticDifference(float(dz)), exact, 2e-5 * std::fabs(exact) + 1e-9)
+                << "B " << b << ", dz " << dz;
+        }
+    }
 }
