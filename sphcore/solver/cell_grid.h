@@ -16,6 +16,10 @@ struct CellGrid {
     bool twoD = false;
     bool perX = false, perY = false, perZ = false;
     Vec3d period{0, 0, 0};  // domain lengths of the periodic axes
+    // Translations that map the domain onto its periodic copies: p and p + tx are the same point. tx is
+    // (Lx, XPeriodicIncY, XPeriodicIncZ), and likewise ty, tz; `skewed` when any increment is non-zero.
+    Vec3d tx{0, 0, 0}, ty{0, 0, 0}, tz{0, 0, 0};
+    bool skewed = false;
 
     COAST_HD int clampi(int v, int lo, int hi) const { return v < lo ? lo : (v > hi ? hi : v); }
     COAST_HD void cellCoords(const Vec3d& p, int& cx, int& cy, int& cz) const {
@@ -27,16 +31,22 @@ struct CellGrid {
     COAST_HD int cellCount() const { return nx * ny * nz; }
     bool periodic() const { return perX || perY || perZ; }
 
-    // Brings a position that left through a periodic side back in through the opposite one.
+    // Brings a position that left through a periodic side back in through the opposite one (with the
+    // increments of that side, which may carry it across another periodic side: axes are taken in order).
     COAST_HD void wrap(Vec3d& p) const {
-        if (perX) { if (p.x < min.x) p.x += period.x; else if (p.x >= min.x + period.x) p.x -= period.x; }
-        if (perY) { if (p.y < min.y) p.y += period.y; else if (p.y >= min.y + period.y) p.y -= period.y; }
-        if (perZ) { if (p.z < min.z) p.z += period.z; else if (p.z >= min.z + period.z) p.z -= period.z; }
+        for (int pass = 0; pass < (skewed ? 2 : 1); ++pass) {  // an increment may push p out along an earlier axis
+            if (perX) { if (p.x < min.x) p = p + tx; else if (p.x >= min.x + period.x) p = p - tx; }
+            if (perY) { if (p.y < min.y) p = p + ty; else if (p.y >= min.y + period.y) p = p - ty; }
+            if (perZ) { if (p.z < min.z) p = p + tz; else if (p.z >= min.z + period.z) p = p - tz; }
+        }
     }
 };
 
 struct PeriodicAxes {
     bool x = false, y = false, z = false;
+    // Increments of the periodic copies (DualSPHysics's XPeriodicIncY, ...): incX = (0, XPeriodicIncY,
+    // XPeriodicIncZ), incY = (YPeriodicIncX, 0, YPeriodicIncZ), incZ = (ZPeriodicIncX, ZPeriodicIncY, 0).
+    Vec3d incX{0, 0, 0}, incY{0, 0, 0}, incZ{0, 0, 0};
 };
 
 // Cell side support/reach; along periodic axes the side is stretched so that a whole number of cells

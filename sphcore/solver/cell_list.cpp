@@ -39,6 +39,11 @@ CellGrid makeCellGrid(const Vec3d& dmin, const Vec3d& dmax, double support, int 
     g.perX = per.x;
     g.perY = per.y && !twoD;
     g.perZ = per.z;
+    if (g.perX) g.tx = Vec3d{g.period.x, 0, 0} + per.incX;
+    if (g.perY) g.ty = Vec3d{0, g.period.y, 0} + per.incY;
+    if (g.perZ) g.tz = Vec3d{0, 0, g.period.z} + per.incZ;
+    auto nonzero = [](const Vec3d& v) { return v.x != 0 || v.y != 0 || v.z != 0; };
+    g.skewed = (g.perX && nonzero(per.incX)) || (g.perY && nonzero(per.incY)) || (g.perZ && nonzero(per.incZ));
     return g;
 }
 

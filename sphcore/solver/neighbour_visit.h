@@ -11,15 +11,12 @@ COAST_HD float cellGap(float o, int d, float s) {
     return g > 0.f ? g : 0.f;
 }
 
-// Visits the particles of the cells around position p that the kernel support can reach, as
-// contiguous ranges: visit(begin, end, isBoundaryRange, shift), where a neighbour's image is at its
-// position + shift (non-zero only across a periodic side). Cells (2 reach + 1 per axis) farther than the
-// support from p are skipped, and so are whole rows. `boundStart`/`fluidStart` give each cell's first
-// particle, cell c holding [start(c), start(c+1)); consecutive cells of a row are consecutive in memory.
-// Both backends and every pass (forces, SPS, Shepard) traverse neighbours through this one function.
+// The cell rows around position p that the support reaches, each reported as visit(begin, end, bound,
+// base + wrap shift). With `wrap`, rows beyond a periodic side come from the opposite side (whole
+// periods); without, they are cut at the domain.
 template <class BoundStart, class FluidStart, class Visit>
-COAST_HD void visitNeighbourRows(const CellGrid& g, const Vec3d& p, bool withBoundary, BoundStart boundStart,
-                                 FluidStart fluidStart, Visit&& visit) {
+COAST_HD void visitRowsAround(const CellGrid& g, const Vec3d& p, const Vec3d& base, bool wrap, bool withBoundary,
+                              BoundStart& boundStart, FluidStart& fluidStart, Visit& visit) {
     int cx, cy, cz;
     g.cellCoords(p, cx, cy, cz);
     const int R = g.reach;
@@ -29,6 +26,7 @@ COAST_HD void visitNeighbourRows(const CellGrid& g, const Vec3d& p, bool withBou
     // A little above support^2: float rounding must never skip a cell holding a neighbour.
     const float lim2 = float(g.support * g.support) * 1.0001f;
     const int dyLo = g.twoD ? 0 : -R, dyHi = g.twoD ? 0 : R;
+    const bool perX = wrap && g.perX, perY = wrap && g.perY, perZ = wrap && g.perZ;
     auto range = [&](int c0, int c1, Vec3d shift) {  // cells c0..c1-1 of one row
         if (withBoundary) visit(boundStart(c0), boundStart(c1), true, shift);
         visit(fluidStart(c0), fluidStart(c1), false, shift);
@@ -37,10 +35,10 @@ COAST_HD void visitNeighbourRows(const CellGrid& g, const Vec3d& p, bool withBou
         const float gz = cellGap(oz, dz, sz);
         if (gz * gz >= lim2) continue;
         int z = cz + dz;
-        double shz = 0;
+        double shz = base.z;
         if (z < 0 || z >= g.nz) {
-            if (!g.perZ) continue;
-            shz = z < 0 ? -g.period.z : g.period.z;
+            if (!perZ) continue;
+            shz += z < 0 ? -g.period.z : g.period.z;
             z = z < 0 ? z + g.nz : z - g.nz;
         }
         for (int dy = dyLo; dy <= dyHi; ++dy) {
@@ -48,10 +46,10 @@ COAST_HD void visitNeighbourRows(const CellGrid& g, const Vec3d& p, bool withBou
             const float rem = lim2 - gz * gz - gy * gy;
             if (rem <= 0.f) continue;
             int y = cy + dy;
-            double shy = 0;
+            double shy = base.y;
             if (y < 0 || y >= g.ny) {
-                if (!g.perY) continue;
-                shy = y < 0 ? -g.period.y : g.period.y;
+                if (!perY) continue;
+                shy += y < 0 ? -g.period.y : g.period.y;
                 y = y < 0 ? y + g.ny : y - g.ny;
             }
             // The cells of this row within reach in x.
@@ -59,18 +57,45 @@ COAST_HD void visitNeighbourRows(const CellGrid& g, const Vec3d& p, bool withBou
             while (kLo < R && cellGap(ox, -(kLo + 1), sx) * cellGap(ox, -(kLo + 1), sx) < rem) ++kLo;
             while (kHi < R && cellGap(ox, kHi + 1, sx) * cellGap(ox, kHi + 1, sx) < rem) ++kHi;
             int x0 = cx - kLo, x1 = cx + kHi;
-            if (!g.perX) {
-                x0 = x0 < 0 ? 0 : x0;
-                x1 = x1 > g.nx - 1 ? g.nx - 1 : x1;
-                range(g.cellIndex(x0, y, z), g.cellIndex(x1, y, z) + 1, Vec3d{0, shy, shz});
-                continue;
-            }
             const int a0 = x0 < 0 ? 0 : x0, a1 = x1 > g.nx - 1 ? g.nx - 1 : x1;
-            range(g.cellIndex(a0, y, z), g.cellIndex(a1, y, z) + 1, Vec3d{0, shy, shz});
-            if (x0 < 0) range(g.cellIndex(x0 + g.nx, y, z), g.cellIndex(g.nx - 1, y, z) + 1, Vec3d{-g.period.x, shy, shz});
-            if (x1 > g.nx - 1) range(g.cellIndex(0, y, z), g.cellIndex(x1 - g.nx, y, z) + 1, Vec3d{g.period.x, shy, shz});
+            range(g.cellIndex(a0, y, z), g.cellIndex(a1, y, z) + 1, Vec3d{base.x, shy, shz});
+            if (!perX) continue;
+            if (x0 < 0)
+                range(g.cellIndex(x0 + g.nx, y, z), g.cellIndex(g.nx - 1, y, z) + 1, Vec3d{base.x - g.period.x, shy, shz});
+            if (x1 > g.nx - 1)
+                range(g.cellIndex(0, y, z), g.cellIndex(x1 - g.nx, y, z) + 1, Vec3d{base.x + g.period.x, shy, shz});
         }
     }
+}
+
+// Visits the particles of the cells around position p that the kernel support can reach, as
+// contiguous ranges: visit(begin, end, isBoundaryRange, shift), where a neighbour's image is at its
+// position + shift (non-zero only across a periodic side). Cells (2 reach + 1 per axis) farther than the
+// support from p are skipped, and so are whole rows. `boundStart`/`fluidStart` give each cell's first
+// particle, cell c holding [start(c), start(c+1)); consecutive cells of a row are consecutive in memory.
+// Both backends and every pass (forces, SPS, Shepard) traverse neighbours through this one function.
+template <class BoundStart, class FluidStart, class Visit>
+COAST_HD void visitNeighbourRows(const CellGrid& g, const Vec3d& p, bool withBoundary, BoundStart boundStart,
+                                 FluidStart fluidStart, Visit&& visit) {
+    if (!g.skewed) {
+        visitRowsAround(g, p, Vec3d{0, 0, 0}, true, withBoundary, boundStart, fluidStart, visit);
+        return;
+    }
+    // Periodic copies shifted by increments do not line up with the cells: search each copy T of the
+    // domain around p - T (the neighbours whose image b + T is near p), skipping copies out of reach.
+    const double reach2 = g.support * g.support;
+    const Vec3d hi{g.min.x + g.nx * g.side.x, g.min.y + g.ny * g.side.y, g.min.z + g.nz * g.side.z};
+    for (int ix = g.perX ? -1 : 0; ix <= (g.perX ? 1 : 0); ++ix)
+        for (int iy = g.perY ? -1 : 0; iy <= (g.perY ? 1 : 0); ++iy)
+            for (int iz = g.perZ ? -1 : 0; iz <= (g.perZ ? 1 : 0); ++iz) {
+                const Vec3d t = double(ix) * g.tx + double(iy) * g.ty + double(iz) * g.tz;
+                const Vec3d q = p - t;
+                auto out = [](double v, double lo, double up) { return v < lo ? lo - v : (v > up ? v - up : 0.0); };
+                const double ex = out(q.x, g.min.x, hi.x), ey = g.twoD ? 0.0 : out(q.y, g.min.y, hi.y),
+                             ez = out(q.z, g.min.z, hi.z);
+                if (ex * ex + ey * ey + ez * ez >= reach2) continue;
+                visitRowsAround(g, q, t, false, withBoundary, boundStart, fluidStart, visit);
+            }
 }
 
 }  // namespace coast::sph

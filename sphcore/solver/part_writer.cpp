@@ -21,9 +21,9 @@ PartWriter::PartWriter(const std::string& dataDir, const LoadedCase& lc, const s
     root_.mapPosMax = c.mapMax;
     root_.periMode = periodicMode(c.periodic);
     CellGrid grid = makeSimulationGrid(c);
-    root_.periXinc = {c.periodic.x ? grid.period.x : 0, 0, 0};
-    root_.periYinc = {0, c.periodic.y ? grid.period.y : 0, 0};
-    root_.periZinc = {0, 0, c.periodic.z ? grid.period.z : 0};
+    root_.periXinc = {grid.tx.x, grid.tx.y, grid.tx.z};
+    root_.periYinc = {grid.ty.x, grid.ty.y, grid.ty.z};
+    root_.periZinc = {grid.tz.x, grid.tz.y, grid.tz.z};
     root_.axisDiv = 0;
     // The solver stores its constants as float; write what it used.
     root_.h = float(c.h);

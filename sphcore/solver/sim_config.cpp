@@ -172,11 +172,17 @@ SimConfig loadSimConfig(const CaseXml& xml, const PartRootInfo& bi4) {
         if (present(k)) c.periodic.y = true;
     for (const char* k : {"ZPeriodicIncX", "ZPeriodicIncY", "XZPeriodic", "YZPeriodic"})
         if (present(k)) c.periodic.z = true;
-    for (const char* k : {"XPeriodicIncY", "XPeriodicIncZ", "YPeriodicIncX", "YPeriodicIncZ", "ZPeriodicIncX", "ZPeriodicIncY"})
-        if (present(k) && param(k, 0) != 0)
-            c.warnings.push_back(std::string(k) + " = " + xml.parameter(k)->value +
-                                 ": periodic offsets are not supported yet, zero is used");
+    // Increments: the copy of the domain beyond x max is shifted by (XPeriodicIncY, XPeriodicIncZ), etc.
+    auto inc = [&](const char* k) { return present(k) ? param(k, 0) : 0.0; };
+    c.periodic.incX = {0, inc("XPeriodicIncY"), inc("XPeriodicIncZ")};
+    c.periodic.incY = {inc("YPeriodicIncX"), 0, inc("YPeriodicIncZ")};
+    c.periodic.incZ = {inc("ZPeriodicIncX"), inc("ZPeriodicIncY"), 0};
     if (c.periodic.y && c.twoD) c.periodic.y = false;
+    if (c.twoD) {
+        for (const char* k : {"XPeriodicIncY", "ZPeriodicIncY"})
+            if (inc(k) != 0) c.warnings.push_back(std::string(k) + " is ignored in a 2-D case");
+        c.periodic.incX.y = c.periodic.incZ.y = 0;
+    }
     if (bi4.mapPosMin != bi4.mapPosMax) {
         c.mapMin = bi4.mapPosMin;
         c.mapMax = bi4.mapPosMax;

@@ -22,8 +22,11 @@ struct Setup {
     PeriodicAxes per;
 };
 
-// (particle, image shift in whole periods per axis) pairs found for particle a.
-using Found = std::set<std::tuple<uint32_t, int, int, int>>;
+// (particle, image shift in micrometres per axis) pairs found for particle a.
+using Found = std::set<std::tuple<uint32_t, long long, long long, long long>>;
+std::tuple<uint32_t, long long, long long, long long> key(uint32_t b, const Vec3d& t) {
+    return {b, std::llround(t.x * 1e6), std::llround(t.y * 1e6), std::llround(t.z * 1e6)};
+}
 
 void checkTraversal(const Setup& su) {
     const Vec3d lo{0, 0, 0}, hi{1.0, su.twoD ? 0.0 : 0.8, 0.6};
@@ -47,7 +50,6 @@ void checkTraversal(const Setup& su) {
     CellList cells;
     cells.configure(g);
     cells.sortParticles(s);
-    const Vec3d period{hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
     size_t checked = 0, pairs = 0;
     for (uint32_t a = 0; a < n; a += 7) {
         Found got;
@@ -58,11 +60,9 @@ void checkTraversal(const Setup& su) {
                 if (b0 < b1) EXPECT_EQ(bound, b1 <= nb) << "a range mixes boundary and fluid particles";
                 for (uint32_t b = b0; b < b1; ++b) {
                     Vec3d d = s.pos[a] - (s.pos[b] + shift);
-                    if (d.x * d.x + d.y * d.y + d.z * d.z >= support * support || b == a) continue;
-                    auto key = std::make_tuple(b, int(std::lround(shift.x / period.x)),
-                                               su.twoD ? 0 : int(std::lround(shift.y / std::max(period.y, 1e-9))),
-                                               int(std::lround(shift.z / period.z)));
-                    duplicate |= !got.insert(key).second;
+                    const bool self = b == a && shift.x == 0 && shift.y == 0 && shift.z == 0;
+                    if (d.x * d.x + d.y * d.y + d.z * d.z >= support * support || self) continue;
+                    duplicate |= !got.insert(key(b, shift)).second;
                 }
             });
         Found want;
@@ -71,9 +71,10 @@ void checkTraversal(const Setup& su) {
                 for (int iy = -1; iy <= 1; ++iy)
                     for (int iz = -1; iz <= 1; ++iz) {
                         if ((ix && !su.per.x) || (iy && (!su.per.y || su.twoD)) || (iz && !su.per.z)) continue;
-                        Vec3d d = s.pos[a] - (s.pos[b] + Vec3d{ix * period.x, iy * period.y, iz * period.z});
-                        if (b != a && d.x * d.x + d.y * d.y + d.z * d.z < support * support)
-                            want.insert(std::make_tuple(b, ix, iy, iz));
+                        const Vec3d t = double(ix) * g.tx + double(iy) * g.ty + double(iz) * g.tz;
+                        Vec3d d = s.pos[a] - (s.pos[b] + t);
+                        if ((b != a || ix || iy || iz) && d.x * d.x + d.y * d.y + d.z * d.z < support * support)
+                            want.insert(key(b, t));
                     }
         }
         EXPECT_FALSE(duplicate) << su.name << ": particle " << a << " visited a neighbour twice";
@@ -100,6 +101,35 @@ TEST(NeighbourVisit, PeriodicAxesWrapOnce) {
     checkTraversal({"periodic x, y and z, cells of h", 2, false, {true, true, true}});
     checkTraversal({"2-D periodic x, cells of h", 2, true, {true, false, false}});
 }
+TEST(NeighbourVisit, PeriodicCopiesShiftedByIncrements) {
+    PeriodicAxes xOnly{true, false, false};
+    xOnly.incX = {0, 0.17, -0.05};  // XPeriodicIncY, XPeriodicIncZ
+    checkTraversal({"periodic x with y and z increments, cells of h", 2, false, xOnly});
+    PeriodicAxes xy{true, true, false};
+    xy.incX = {0, 0.23, 0};
+    xy.incY = {-0.11, 0, 0.02};
+    checkTraversal({"periodic x and y with increments, cells of 2h", 1, false, xy});
+    PeriodicAxes twoD{true, false, false};
+    twoD.incX = {0, 0, 0.07};
+    checkTraversal({"2-D periodic x with a z increment, cells of h", 2, true, twoD});
+}
+
+TEST(NeighbourVisit, WrapAppliesTheIncrements) {
+    PeriodicAxes per{true, false, false};
+    per.incX = {0, 0.2, -0.1};
+    CellGrid g = makeCellGrid({0, 0, 0}, {1, 1, 1}, 0.1, 2, false, per);
+    Vec3d p{1.03, 0.5, 0.5};
+    g.wrap(p);  // left through x max: back at x min, carried by -(incY, incZ)
+    EXPECT_NEAR(p.x, 0.03, 1e-12);
+    EXPECT_NEAR(p.y, 0.3, 1e-12);
+    EXPECT_NEAR(p.z, 0.6, 1e-12);
+    Vec3d q{-0.02, 0.5, 0.5};
+    g.wrap(q);
+    EXPECT_NEAR(q.x, 0.98, 1e-12);
+    EXPECT_NEAR(q.y, 0.7, 1e-12);
+    EXPECT_NEAR(q.z, 0.4, 1e-12);
+}
+
 TEST(NeighbourVisit, CellsOfHVisitFewerCandidates) {
     // Only cells that the support reaches are searched, and cells of h waste half as much volume as cells of 2h.
     const Vec3d lo{0, 0, 0}, hi{1, 1, 1};

@@ -187,6 +187,37 @@ TEST(SolverCases, PeriodicChannelKeepsParticlesAndMass) {
     EXPECT_GT(vx / nf, length / 1.5) << "mean speed " << vx / nf;
 }
 
+TEST(SolverCases, SkewedPeriodicLayerStaysStill) {
+    // A still layer in a 3-D box periodic in x and y whose x copies are shifted by XPeriodicIncY = 3 dp: the
+    // run goes through the skewed search and wrap (their exactness is NeighbourVisit's test); the lattice
+    // continues across the shifted seam, so the water must stay still, keep every particle and its mass,
+    // and the Part files must carry the translation (Lx, 3 dp, 0).
+    const double dp = 0.02, lx = 0.48, ly = 0.32;
+    test::BoxCase c(dp, false);
+    c.bottomWall({0, 0, dp}, {lx - dp, ly - dp, dp}, 2);
+    c.fluidBlock({0, 0, 2 * dp}, {lx - dp, ly - dp, 0.2});
+    for (auto [k, v] : {std::pair{"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.05"}, {"DensityDT", "2"},
+                        {"XPeriodicIncY", "0.06"}, {"YPeriodicIncX", "0"}, {"TimeMax", "0.5"}, {"TimeOut", "0.25"}})
+        c.parameter(k, v);
+    std::string dir = test::scratchDir("periodic_skewed").string();
+    std::string base = c.write(dir, "Skewed");
+    RunSummary s = runCase(base, dir + "/out");
+    ASSERT_FALSE(s.unstable) << s.stopReason;
+    EXPECT_EQ(s.excluded, 0u);
+    PartDataFile first = PartDataFile::open(dir + "/out/data/" + partFileName(0));
+    PartDataFile last = PartDataFile::open(dir + "/out/data/" + partFileName(2));
+    EXPECT_EQ(last.count(), first.count());
+    EXPECT_EQ(last.info().periMode, 3);
+    EXPECT_NEAR(last.info().periXinc[0], lx, 1e-9);
+    EXPECT_NEAR(last.info().periXinc[1], 0.06, 1e-12);
+    EXPECT_NEAR(last.info().periYinc[1], ly, 1e-9);
+    FlowMetrics m = flowMetrics(dir + "/out/data/" + partFileName(2), 1000 * dp * dp * dp);
+    const double depth = 0.2 - dp;
+    std::printf("skewed periodic layer at t=%.3f: max speed %.4f m/s (%.2f%% of sqrt(g d))\n", m.time, m.maxSpeed,
+                100 * m.maxSpeed / std::sqrt(9.81 * depth));
+    EXPECT_LT(m.maxSpeed, 0.01 * std::sqrt(9.81 * depth));
+}
+
 TEST(SolverCases, RestartGivesTheSameResult) {
     const double dp = 0.02;
     test::BoxCase c(dp, true);
