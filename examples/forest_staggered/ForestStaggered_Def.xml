@@ -139,7 +139,8 @@
             <parameter key="ViscoTreatment" value="2" comment="laminar + SPS" />
             <parameter key="Visco" value="1e-6" units_comment="m^2/s" />
             <parameter key="ViscoBoundFactor" value="1" />
-            <parameter key="DensityDT" value="0" />
+            <parameter key="DensityDT" value="2" comment="Fourtakas, as DualSPHysics runs this flume: without it the breaking bore sheds low-density particles" />
+            <parameter key="DensityDTvalue" value="0.1" />
             <parameter key="TimeMax" value="20" units_comment="seconds" />
             <parameter key="TimeOut" value="0.1" units_comment="seconds" />
             <parameter key="RhopOutMin" value="700" />
