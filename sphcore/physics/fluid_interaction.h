@@ -7,7 +7,9 @@ namespace coast::sph {
 // What a particle gathers from its neighbours in one force evaluation.
 struct InteractionSums {
     Vec3f ace{0.f, 0.f, 0.f};  // dv/dt without gravity
-    float arho = 0.f;          // drho/dt
+    float arho = 0.f;          // drho/dt without density diffusion
+    float diffusion = 0.f;     // density diffusion's share of drho/dt
+    bool nearBoundary = false; // some neighbour is a boundary particle
     float viscdt = 0.f;        // max h (v_ab . r_ab)/(r^2+eta^2), for the time step
 };
 
@@ -36,10 +38,20 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
         s.arho += massB * dvdr * fac;
         if constexpr (Diffusion::kActive) {
             if (!bIsBoundary || Diffusion::kWithBoundary)
-                s.arho += diffusion.term(rhoA, rhoB, invRhoB, dr.z, fac, massB, r2 * invR2eta);
+                s.diffusion += diffusion.term(rhoA, rhoB, invRhoB, dr.z, fac, massB, r2 * invR2eta);
         }
+        s.nearBoundary = s.nearBoundary || bIsBoundary;
         float vdt = h * dvdr * invR2eta;
         s.viscdt = vdt > s.viscdt ? vdt : s.viscdt;
+    }
+
+    // drho/dt of a fluid particle once all neighbours are gathered. The fluid-only ("inner") diffusion
+    // terms leave out fluid particles next to a boundary altogether, as DualSPHysics does: with the
+    // boundary pairs missing, their fluid-only sum would pull the wall layer's density off.
+    COAST_HD float densityRate(const InteractionSums& s) const {
+        if constexpr (Diffusion::kActive && !Diffusion::kWithBoundary)
+            if (s.nearBoundary) return s.arho;
+        return s.arho + s.diffusion;
     }
 
     // Dynamic boundary particle a (Crespo et al. 2007) gathers continuity from fluid neighbour b.

@@ -58,7 +58,7 @@ ForceStats computeForcesCpu(const In& in, const TaitEos& eos, const ParticleStat
                 });
         });
         out.ace[a] = aFluid ? sum.ace : Vec3f{0.f, 0.f, 0.f};
-        out.arho[a] = sum.arho;
+        out.arho[a] = aFluid ? in.densityRate(sum) : sum.arho;
         if (aFluid) maxAce = std::max(maxAce, double(std::sqrt(norm2(sum.ace))));
         maxVisc = std::max(maxVisc, double(sum.viscdt));
     }

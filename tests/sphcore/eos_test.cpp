@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include "physics/artificial_viscosity.h"
 #include "physics/density_diffusion.h"
+#include "physics/fluid_interaction.h"
+#include "physics/kernel_cubic_spline.h"
 #include "physics/tait_eos.h"
 #include "physics/time_step.h"
 
@@ -41,4 +44,38 @@ TEST(FourtakasDiffusion, HydrostaticDifferenceMatchesThePowerLaw) {
                 << "B " << b << ", dz " << dz;
         }
     }
+}
+
+TEST(FourtakasDiffusion, InnerVariantLeavesOutFluidNextToABoundary) {
+    // A fluid particle denser than its fluid neighbour diffuses towards it, unless a boundary particle is among
+    // its neighbours (inner variant, as DualSPHysics); the full variant keeps the term there too.
+    using namespace coast::sph;
+    const float h = 0.0346f;
+    auto inner = FluidInteraction<CubicSplineKernel, ArtificialViscosity, FourtakasDiffusion<false>>{};
+    inner.kernel = CubicSplineKernel::make(h, false);
+    inner.visco = ArtificialViscosity{0.1f, 0.1f, 33.f, h, 0.01f * h * h};
+    inner.diffusion = FourtakasDiffusion<false>::make(0.1f * h * 33.f, 1000.f, 1000.f * 9.81f / 156960.f, 1.f / 7.f);
+    inner.h = h;
+    inner.eta2 = 0.01f * h * h;
+    inner.support2 = 4 * h * h;
+    auto full = FluidInteraction<CubicSplineKernel, ArtificialViscosity, FourtakasDiffusion<true>>{};
+    full.kernel = inner.kernel;
+    full.visco = inner.visco;
+    full.diffusion = FourtakasDiffusion<true>::make(0.1f * h * 33.f, 1000.f, 1000.f * 9.81f / 156960.f, 1.f / 7.f);
+    full.h = h;
+    full.eta2 = inner.eta2;
+    full.support2 = inner.support2;
+    const Vec3f dr{0.02f, 0.f, 0.f}, dv{0.f, 0.f, 0.f};
+    const float r2 = norm2(dr);
+    InteractionSums fluidOnly, withWall, fullWall;
+    inner.fluidFrom(dr, r2, dv, 1010.f, 0.f, 1000.f, 0.f, 0.008f, false, fluidOnly);
+    EXPECT_FALSE(fluidOnly.nearBoundary);
+    EXPECT_LT(inner.densityRate(fluidOnly), 0.f);  // denser than the neighbour: density falls
+    inner.fluidFrom(dr, r2, dv, 1010.f, 0.f, 1000.f, 0.f, 0.008f, false, withWall);
+    inner.fluidFrom(Vec3f{0.f, 0.f, 0.02f}, r2, dv, 1010.f, 0.f, 1000.f, 0.f, 0.008f, true, withWall);
+    EXPECT_TRUE(withWall.nearBoundary);
+    EXPECT_EQ(inner.densityRate(withWall), withWall.arho);  // no diffusion next to the wall
+    full.fluidFrom(dr, r2, dv, 1010.f, 0.f, 1000.f, 0.f, 0.008f, false, fullWall);
+    full.fluidFrom(Vec3f{0.f, 0.f, 0.02f}, r2, dv, 1010.f, 0.f, 1000.f, 0.f, 0.008f, true, fullWall);
+    EXPECT_LT(full.densityRate(fullWall), 2.f * inner.densityRate(fluidOnly) * 0.99f);  // both pairs diffuse
 }

@@ -23,16 +23,21 @@ TEST(ReferenceRun, CoarseDamBreakMatchesDualSPHysics) {
     ASSERT_FALSE(s.unstable) << s.stopReason;
     EXPECT_EQ(s.parts, 4u);
     EXPECT_EQ(s.excluded, 0u);  // DualSPHysics excluded none either
-    // Steps: DualSPHysics took 1503 (Run.out); the same dt rules must land within 5%.
-    EXPECT_NEAR(double(s.steps), 1503.0, 0.05 * 1503);
+    // Steps: DualSPHysics took 1503 (Run.out); the same dt rules must land within 1% (we take 1500).
+    EXPECT_NEAR(double(s.steps), 1503.0, 0.01 * 1503);
     for (uint32_t k = 1; k <= 3; ++k) {
         SCOPED_TRACE(k);
         FlowMetrics a = flowMetrics((ref / "data" / partFileName(k)).string(), 0.008);
         FlowMetrics b = flowMetrics(out + "/data/" + partFileName(k), 0.008);
         EXPECT_NEAR(b.time, a.time, 0.001);
         EXPECT_EQ(b.fluid, a.fluid);
-        EXPECT_NEAR(b.frontX999, a.frontX999, 0.05 * (a.frontX999 - 0.01));
-        EXPECT_NEAR(b.kinetic, a.kinetic, 0.12 * a.kinetic);
+        // Measured: front within 0.1%, kinetic energy within 0.7%, density percentiles within 0.9 kg/m^3. The
+        // tolerances catch a change of the diffusion term: without the wall rule of densityRate the front is
+        // 2.8% and the energy 7.9% off at 0.3 s, the density spread is half DualSPHysics's.
+        EXPECT_NEAR(b.frontX999, a.frontX999, 0.005 * (a.frontX999 - 0.01));
+        EXPECT_NEAR(b.kinetic, a.kinetic, 0.02 * a.kinetic);
+        EXPECT_NEAR(b.rhoP01, a.rhoP01, 1.5);
+        EXPECT_NEAR(b.rhoP99, a.rhoP99, 1.5);
         EXPECT_NEAR(b.zMax, a.zMax, 0.01);
         std::printf("part %u: front %.4f vs %.4f, kinetic %.3f vs %.3f J, density p1-p99 %.1f-%.1f vs %.1f-%.1f\n", k,
                     b.frontX999, a.frontX999, b.kinetic, a.kinetic, b.rhoP01, b.rhoP99, a.rhoP01, a.rhoP99);

@@ -191,12 +191,13 @@ TEST(SolverCases, SkewedPeriodicLayerStaysStill) {
     // A still layer in a 3-D box periodic in x and y whose x copies are shifted by XPeriodicIncY = 3 dp: the
     // run goes through the skewed search and wrap (their exactness is NeighbourVisit's test); the lattice
     // continues across the shifted seam, so the water must stay still, keep every particle and its mass,
-    // and the Part files must carry the translation (Lx, 3 dp, 0).
+    // and the Part files must carry the translation (Lx, 3 dp, 0). Fourtakas "full" diffusion also damps the
+    // layer next to the bed, which in this thin layer is most of the water.
     const double dp = 0.02, lx = 0.48, ly = 0.32;
     test::BoxCase c(dp, false);
     c.bottomWall({0, 0, dp}, {lx - dp, ly - dp, dp}, 2);
     c.fluidBlock({0, 0, 2 * dp}, {lx - dp, ly - dp, 0.2});
-    for (auto [k, v] : {std::pair{"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.05"}, {"DensityDT", "2"},
+    for (auto [k, v] : {std::pair{"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.05"}, {"DensityDT", "3"},
                         {"XPeriodicIncY", "0.06"}, {"YPeriodicIncX", "0"}, {"TimeMax", "0.5"}, {"TimeOut", "0.25"}})
         c.parameter(k, v);
     std::string dir = test::scratchDir("periodic_skewed").string();
