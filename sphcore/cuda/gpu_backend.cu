@@ -410,14 +410,9 @@ public:
     }
 
     void toHost() override {
-        s_.n = n_;
-        s_.nBound = nb_;
-        CK(cudaMemcpy(s_.idp.data(), idp_.p, sizeof(uint32_t) * n_, cudaMemcpyDeviceToHost));
-        CK(cudaMemcpy(s_.pos.data(), pos_.p, sizeof(Vec3d) * n_, cudaMemcpyDeviceToHost));
+        toHostForOutput();
         CK(cudaMemcpy(s_.posPre.data(), posPre_.p, sizeof(Vec3d) * n_, cudaMemcpyDeviceToHost));
-        CK(cudaMemcpy(s_.vel.data(), vel_.p, sizeof(Vec3f) * n_, cudaMemcpyDeviceToHost));
         CK(cudaMemcpy(s_.velPre.data(), velPre_.p, sizeof(Vec3f) * n_, cudaMemcpyDeviceToHost));
-        CK(cudaMemcpy(s_.rho.data(), rho_.p, sizeof(float) * n_, cudaMemcpyDeviceToHost));
         CK(cudaMemcpy(s_.rhoPre.data(), rhoPre_.p, sizeof(float) * n_, cudaMemcpyDeviceToHost));
     }
 

@@ -78,24 +78,24 @@ TEST(GpuAgreement, DamBreak2DHalfSecond) {
     compareDamBreak(c, "DamBreak2D", 1000 * dp * dp);
 }
 
-TEST(GpuAgreement, DamBreak3DHalfSecond) {
-    REQUIRE_GPU();
+// The 3-D dam break of dp 0.02 m, 0.5 s; gpuCellReach 1 runs the GPU with -cellmode:full.
+static void damBreak3D(const std::string& name, int gpuCellReach) {
     const double dp = 0.02;
     test::BoxCase c(dp, false);
     c.tankWalls({0, 0, 0}, {1.6, 0.66, 0.4}, 1);
     c.fluidBlock({dp, dp, dp}, {0.4, 0.66 - dp, 0.3});
     parameters(c, "0.5", "0.5");
-    compareDamBreak(c, "DamBreak3D", 1000 * dp * dp * dp);
+    compareDamBreak(c, name, 1000 * dp * dp * dp, gpuCellReach);
+}
+
+TEST(GpuAgreement, DamBreak3DHalfSecond) {
+    REQUIRE_GPU();
+    damBreak3D("DamBreak3D", 0);
 }
 
 TEST(GpuAgreement, DamBreak3DCellsOf2h) {
     REQUIRE_GPU();
-    const double dp = 0.02;
-    test::BoxCase c(dp, false);
-    c.tankWalls({0, 0, 0}, {1.6, 0.66, 0.4}, 1);
-    c.fluidBlock({dp, dp, dp}, {0.4, 0.66 - dp, 0.3});
-    parameters(c, "0.5", "0.5");
-    compareDamBreak(c, "DamBreak3DFull", 1000 * dp * dp * dp, 1);  // the GPU with -cellmode:full
+    damBreak3D("DamBreak3DFull", 1);
 }
 
 TEST(GpuAgreement, DamBreak2DLaminarSpsSymplecticWendland) {

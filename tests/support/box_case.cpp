@@ -65,6 +65,17 @@ std::string BoxCase::write(const std::string& dir, const std::string& name) cons
         e->SetAttribute("key", k.c_str());
         e->SetAttribute("value", v.c_str());
     }
+    if (!domainTopZ_.empty()) {
+        auto* sd = params->InsertNewChildElement("simulationdomain");
+        auto* lo = sd->InsertNewChildElement("posmin");
+        auto* hi = sd->InsertNewChildElement("posmax");
+        for (auto* e : {lo, hi}) {
+            e->SetAttribute("x", "default");
+            e->SetAttribute("y", "default");
+        }
+        lo->SetAttribute("z", "default");
+        hi->SetAttribute("z", domainTopZ_.c_str());
+    }
     CaseConstants k;
     k.data2d = twoD_;
     k.dp = dp_;

@@ -23,6 +23,8 @@ public:
     // XML inserted under <execution> (e.g. "<motion>...</motion>" or "<special>...</special>").
     void executionXml(const std::string& fragment) { extraXml_.push_back(fragment); }
     void parameter(const std::string& key, const std::string& value) { params_.emplace_back(key, value); }
+    // <simulationdomain><posmax z="..."/> (e.g. "default + 100%"): room above the water, as real cases leave.
+    void domainTop(const std::string& z) { domainTopZ_ = z; }
     // Speed of sound coefficient as in constantsdef (cs0 = coefsound * sqrt(g * hswl)).
     void coefSound(double c) { coefSound_ = c; }
     void gravity(double x, double y, double z) { gravity_ = {x, y, z}; }
@@ -46,6 +48,7 @@ private:
     std::vector<std::string> extraXml_;
     std::vector<double> fluidTop_;
     std::vector<std::pair<std::string, std::string>> params_;
+    std::string domainTopZ_;
 };
 
 }  // namespace coast::test
