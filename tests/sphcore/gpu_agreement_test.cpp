@@ -110,6 +110,55 @@ TEST(GpuAgreement, DamBreak2DLaminarSpsSymplecticWendland) {
     compareDamBreak(c, "DamBreak2DSps", 1000 * dp * dp);
 }
 
+// Positions of a Part file's particles, indexed by particle id.
+static std::vector<double> positionsById(const std::string& path) {
+    PartDataFile f = PartDataFile::open(path);
+    std::vector<uint32_t> idp(f.count());
+    std::vector<double> pos(3 * f.count()), byId(3 * f.count());
+    f.readIdp(idp);
+    f.readPos(std::span<double>(pos));
+    for (size_t i = 0; i < idp.size(); ++i)
+        for (int k = 0; k < 3; ++k) byId[3 * idp[i] + k] = pos[3 * i + k];
+    return byId;
+}
+
+TEST(GpuAgreement, SkewedPeriodicFlowHundredSteps) {
+    // A layer driven along x through a box periodic in x (copies shifted by XPeriodicIncY = 0.05 m, not a whole
+    // number of spacings) and y: the GPU's skewed-copy search and wrap against the CPU's, 100 fixed steps.
+    REQUIRE_GPU();
+    const double dp = 0.02;
+    test::BoxCase c(dp, false);
+    c.bottomWall({0, 0, dp}, {0.48 - dp, 0.32 - dp, dp}, 2);
+    c.fluidBlock({0, 0, 2 * dp}, {0.48 - dp, 0.32 - dp, 0.16});
+    c.gravity(2.0, 0, -9.81);
+    c.domainTop("default + 50%");
+    for (auto [k, v] : {std::pair{"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.05"}, {"DensityDT", "3"},
+                        {"XPeriodicIncY", "0.05"}, {"YPeriodicIncX", "0"}, {"DtFixed", "2e-4"}, {"SavePosDouble", "1"},
+                        {"TimeMax", "1"}, {"TimeOut", "1"}})
+        c.parameter(k, v);
+    std::string dir = test::scratchDir("gpu_skewed").string();
+    std::string base = c.write(dir, "Skewed");
+    RunOptions o;
+    o.casePath = base;
+    o.tmax = 100 * 2e-4 - 1e-9;
+    o.tout = 1;
+    for (bool gpu : {false, true}) {
+        o.outDir = dir + (gpu ? "/gpu" : "/cpu");
+        o.gpu = gpu;
+        RunSummary s = Simulation(o).run();
+        ASSERT_EQ(s.steps, 100u);
+        ASSERT_EQ(s.excluded, 0u);
+    }
+    auto a = positionsById(dir + "/cpu/data/" + partFileName(1));
+    auto b = positionsById(dir + "/gpu/data/" + partFileName(1));
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
+    std::printf("skewed periodic flow, 100 steps: largest CPU-GPU position difference %.3e m = %.3e dp\n", worst,
+                worst / dp);
+    EXPECT_LT(worst, 1e-4 * dp);
+}
+
 TEST(GpuAgreement, StillTankHundredSteps) {
     REQUIRE_GPU();
     const double dp = 0.02;
@@ -131,18 +180,8 @@ TEST(GpuAgreement, StillTankHundredSteps) {
         RunSummary s = Simulation(o).run();
         ASSERT_EQ(s.steps, 100u);
     }
-    auto load = [](const std::string& p) {
-        PartDataFile f = PartDataFile::open(p);
-        std::vector<uint32_t> idp(f.count());
-        std::vector<double> pos(3 * f.count()), byId(3 * f.count());
-        f.readIdp(idp);
-        f.readPos(std::span<double>(pos));
-        for (size_t i = 0; i < idp.size(); ++i)
-            for (int k = 0; k < 3; ++k) byId[3 * idp[i] + k] = pos[3 * i + k];
-        return byId;
-    };
-    auto a = load(dir + "/cpu/data/" + partFileName(1));
-    auto b = load(dir + "/gpu/data/" + partFileName(1));
+    auto a = positionsById(dir + "/cpu/data/" + partFileName(1));
+    auto b = positionsById(dir + "/gpu/data/" + partFileName(1));
     ASSERT_EQ(a.size(), b.size());
     double worst = 0;
     for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
