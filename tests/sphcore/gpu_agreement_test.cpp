@@ -124,13 +124,14 @@ static std::vector<double> positionsById(const std::string& path) {
 
 TEST(GpuAgreement, SkewedPeriodicFlowHundredSteps) {
     // A layer driven along x through a box periodic in x (copies shifted by XPeriodicIncY = 0.05 m, not a whole
-    // number of spacings) and y: the GPU's skewed-copy search and wrap against the CPU's, 100 fixed steps.
+    // number of spacings) and y: the GPU's skewed-copy search and wrap against the CPU's, 100 fixed steps. The
+    // drive (60 m/s^2 along x) carries the last column 1.2 cm, across the x side, where the wrap shifts it in y.
     REQUIRE_GPU();
     const double dp = 0.02;
     test::BoxCase c(dp, false);
     c.bottomWall({0, 0, dp}, {0.48 - dp, 0.32 - dp, dp}, 2);
     c.fluidBlock({0, 0, 2 * dp}, {0.48 - dp, 0.32 - dp, 0.16});
-    c.gravity(2.0, 0, -9.81);
+    c.gravity(60.0, 0, -9.81);
     c.domainTop("default + 50%");
     for (auto [k, v] : {std::pair{"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.05"}, {"DensityDT", "3"},
                         {"XPeriodicIncY", "0.05"}, {"YPeriodicIncX", "0"}, {"DtFixed", "2e-4"}, {"SavePosDouble", "1"},
