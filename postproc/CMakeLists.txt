@@ -12,7 +12,6 @@ add_library(coast_postproc STATIC
   lib/particle_filter.cpp
   lib/particle_fields.cpp
   lib/xml_vtk_writer.cpp
-  lib/legacy_vtk_stream.cpp
   lib/particle_csv_writer.cpp
   lib/output_set.cpp
   lib/progress.cpp

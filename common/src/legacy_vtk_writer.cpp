@@ -1,25 +1,34 @@
 #include "coast/legacy_vtk_writer.h"
 
+#include <unistd.h>
+
 #include <bit>
+#include <cerrno>
+#include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "coast/atomic_file.h"
+#include "coast/error.h"
 
 namespace coast {
 
 namespace {
 
-template <class T> void appendBigEndian(std::string& out, const T* v, size_t n) {
+constexpr size_t kBlock = size_t(1) << 20;  // bytes swapped per write to a file
+
+template <class T> T byteSwapped(T v) {
     static_assert(std::endian::native == std::endian::little, "big-endian hosts need no swap; not supported");
-    const size_t at = out.size();
-    out.resize(at + n * sizeof(T));
-    char* dst = out.data() + at;
-    for (size_t i = 0; i < n; ++i) {
-        T x = v[i];
-        unsigned char b[sizeof(T)];
-        std::memcpy(b, &x, sizeof(T));
-        for (size_t k = 0; k < sizeof(T); ++k) dst[i * sizeof(T) + k] = static_cast<char>(b[sizeof(T) - 1 - k]);
-    }
+    using U = std::conditional_t<sizeof(T) == 1, uint8_t,
+                                 std::conditional_t<sizeof(T) == 2, uint16_t, std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>>>;
+    U u;
+    std::memcpy(&u, &v, sizeof u);
+    if constexpr (sizeof(T) == 2) u = __builtin_bswap16(u);
+    if constexpr (sizeof(T) == 4) u = __builtin_bswap32(u);
+    if constexpr (sizeof(T) == 8) u = __builtin_bswap64(u);
+    T r;
+    std::memcpy(&r, &u, sizeof r);
+    return r;
 }
 
 const char* vtkTypeName(const FieldData& d) {
@@ -32,46 +41,103 @@ const char* vtkTypeName(const FieldData& d) {
     }
 }
 
-void appendData(std::string& out, const FieldData& d) {
-    std::visit([&](const auto& v) { appendBigEndian(out, v.data(), v.size()); }, d);
+// The file's bytes appended to a string.
+struct StringSink {
+    std::string& out;
+    void text(const std::string& s) { out += s; }
+    template <class T, class Make> void bigEndian(size_t n, Make&& make) {
+        const size_t at = out.size();
+        out.resize(at + n * sizeof(T));
+        for (size_t i = 0; i < n; ++i) {
+            const T v = byteSwapped<T>(make(i));
+            std::memcpy(out.data() + at + i * sizeof(T), &v, sizeof(T));
+        }
+    }
+};
+
+// The file's bytes written to the AtomicFile's descriptor directly (through its FILE every block would be
+// copied once more), each array byte-swapped through a reused buffer of kBlock bytes that stays in cache.
+struct FileSink {
+    AtomicFile& file;
+    std::vector<char>& scratch;
+    int fd = ::fileno(file.stream());
+
+    void raw(const void* data, size_t n) {
+        const char* p = static_cast<const char*>(data);
+        while (n > 0) {
+            const ssize_t w = ::write(fd, p, n);
+            if (w < 0 && errno == EINTR) continue;
+            if (w <= 0) throw FormatError(file.path(), "", std::string("write failed: ") + std::strerror(errno));
+            p += w;
+            n -= static_cast<size_t>(w);
+        }
+    }
+    void text(const std::string& s) { raw(s.data(), s.size()); }
+    template <class T, class Make> void bigEndian(size_t n, Make&& make) {
+        const size_t per = kBlock / sizeof(T);
+        if (scratch.size() < kBlock) scratch.resize(kBlock);
+        T* buf = reinterpret_cast<T*>(scratch.data());
+        for (size_t at = 0; at < n; at += per) {
+            const size_t m = std::min(per, n - at);
+            for (size_t i = 0; i < m; ++i) buf[i] = byteSwapped<T>(make(at + i));
+            raw(buf, m * sizeof(T));
+        }
+    }
+};
+
+template <class Sink, class T> void array(Sink& s, const std::vector<T>& v) {
+    const T* p = v.data();
+    s.template bigEndian<T>(v.size(), [p](size_t i) { return p[i]; });
+}
+
+// The one layout of the file, whatever the bytes go to.
+template <class Sink> void emit(const PointCloud& c, Sink& s) {
+    const size_t np = c.size();
+    const std::string n = std::to_string(np);
+    s.text("# vtk DataFile Version 3.0\nvtk output\nBINARY\nDATASET POLYDATA\nPOINTS " + n + " float\n");
+    if (np == 0) return;
+    array(s, c.pos);
+    s.text("\nVERTICES " + n + " " + std::to_string(2 * np) + "\n");
+    // One vertex per point: the pairs (1, i).
+    s.template bigEndian<int32_t>(2 * np, [](size_t k) { return (k & 1) ? static_cast<int32_t>(k >> 1) : int32_t(1); });
+    s.text("\n");
+    if (c.fields.empty()) return;
+    s.text("POINT_DATA " + n + "\n");
+    const PointField& first = c.fields.front();
+    s.text("SCALARS " + first.name + " " + vtkTypeName(first.data) + (first.components == 3 ? " 3" : "") +
+           "\nLOOKUP_TABLE default\n");
+    std::visit([&](const auto& v) { array(s, v); }, first.data);
+    s.text("\n");
+    if (c.fields.size() == 1) return;
+    s.text("FIELD FieldData " + std::to_string(c.fields.size() - 1) + "\n");
+    for (size_t k = 1; k < c.fields.size(); ++k) {
+        const PointField& fd = c.fields[k];
+        s.text(fd.name + " " + std::to_string(fd.components) + " " + n + " " + vtkTypeName(fd.data) + "\n");
+        std::visit([&](const auto& v) { array(s, v); }, fd.data);
+        s.text("\n");
+    }
 }
 
 }  // namespace
 
 std::string legacyVtkBytes(const PointCloud& c) {
-    const size_t np = c.size();
-    const std::string n = std::to_string(np);
-    std::string out = "# vtk DataFile Version 3.0\nvtk output\nBINARY\nDATASET POLYDATA\nPOINTS " + n + " float\n";
-    if (np == 0) return out;
-    out.reserve(np * (12 + 8 + 32) + 512);
-    appendBigEndian(out, c.pos.data(), c.pos.size());
-    out += "\nVERTICES " + n + " " + std::to_string(2 * np) + "\n";
-    std::vector<int32_t> verts(2 * np);
-    for (size_t i = 0; i < np; ++i) {
-        verts[2 * i] = 1;
-        verts[2 * i + 1] = static_cast<int32_t>(i);
-    }
-    appendBigEndian(out, verts.data(), verts.size());
-    out += "\n";
-    if (c.fields.empty()) return out;
-    out += "POINT_DATA " + n + "\n";
-    const PointField& first = c.fields.front();
-    out += "SCALARS " + first.name + " " + vtkTypeName(first.data) + (first.components == 3 ? " 3" : "") +
-           "\nLOOKUP_TABLE default\n";
-    appendData(out, first.data);
-    out += "\n";
-    if (c.fields.size() > 1) {
-        out += "FIELD FieldData " + std::to_string(c.fields.size() - 1) + "\n";
-        for (size_t f = 1; f < c.fields.size(); ++f) {
-            const PointField& fd = c.fields[f];
-            out += fd.name + " " + std::to_string(fd.components) + " " + n + " " + vtkTypeName(fd.data) + "\n";
-            appendData(out, fd.data);
-            out += "\n";
-        }
-    }
+    std::string out;
+    out.reserve(c.size() * (12 + 8 + 32) + 512);
+    StringSink s{out};
+    emit(c, s);
     return out;
 }
 
-void writeLegacyVtk(const std::string& path, const PointCloud& cloud) { writeFileAtomic(path, legacyVtkBytes(cloud)); }
+void writeLegacyVtk(const std::string& path, const PointCloud& cloud, std::vector<char>& scratch) {
+    AtomicFile file(path);
+    FileSink s{file, scratch};
+    emit(cloud, s);
+    file.commit();
+}
+
+void writeLegacyVtk(const std::string& path, const PointCloud& cloud) {
+    std::vector<char> scratch;
+    writeLegacyVtk(path, cloud, scratch);
+}
 
 }  // namespace coast

@@ -9,7 +9,6 @@
 #include "case_blocks.h"
 #include "coast/legacy_vtk_writer.h"
 #include "large_buffer.h"
-#include "legacy_vtk_stream.h"
 #include "part_snapshot.h"
 #include "particle_fields.h"
 #include "particle_filter.h"
@@ -67,7 +66,7 @@ TEST(LegacyVtkStreamed, SameBytesAsTheInMemoryWriter) {
             PointCloud c = randomCloud(n, rng, layout > 0);
             if (layout == 2) c.fields.resize(1);  // SCALARS only, no FIELD block
             const fs::path f = out / "c.vtk";
-            writeLegacyVtkStreamed(f.string(), c, scratch);
+            writeLegacyVtk(f.string(), c, scratch);
             EXPECT_EQ(fileText(f), legacyVtkBytes(c));
         }
     }
