@@ -19,35 +19,23 @@ template <class Real> struct CubicSplineKernelT {
         return k;
     }
     COAST_HD Real w(Real r) const {
-        Real q = r / h;
+        Real q = r * invH;
         if (q <= Real(1)) return alpha * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q);
         if (q <= Real(2)) { Real t = Real(2) - q; return Real(0.25) * alpha * t * t * t; }
         return Real(0);
     }
-    // (1/r) dW/dr, so that grad W = fac * r_ab.
-    COAST_HD Real fac(Real r) const {
-        Real q = r / h;
-        Real aa = alpha / h;
-        if (q <= Real(1)) return aa * (-Real(3) * q + Real(2.25) * q * q) / r;
-        if (q <= Real(2)) { Real t = Real(2) - q; return -Real(0.75) * aa * t * t / r; }
+    // (1/r) dW/dr from r and 1/r (the pair loop has both from one rsqrt), so that grad W = fac * r_ab.
+    COAST_HD Real fac(Real r, Real invR) const {
+        Real q = r * invH;
+        Real aa = alpha * invH;
+        if (q <= Real(1)) return aa * (-Real(3) * q + Real(2.25) * q * q) * invR;
+        if (q <= Real(2)) { Real t = Real(2) - q; return -Real(0.75) * aa * t * t * invR; }
         return Real(0);
     }
-    // Both at once from r and 1/r (one branch, no division), for the pair loop.
-    COAST_HD void wAndFac(Real r, Real invR, Real& w, Real& fac) const {
-        Real q = r * invH;
-        if (q <= Real(1)) {
-            w = alpha * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q);
-            fac = alpha * invH * (-Real(3) * q + Real(2.25) * q * q) * invR;
-        } else {
-            Real t = Real(2) - q;
-            w = Real(0.25) * alpha * t * t * t;
-            fac = -Real(0.75) * alpha * invH * t * t * invR;
-        }
-    }
-    COAST_HD Real fac(Real r, Real invR) const {
-        Real w, f;
-        wAndFac(r, invR, w, f);
-        return f;
+    COAST_HD Real fac(Real r) const { return fac(r, Real(1) / r); }
+    COAST_HD void wAndFac(Real r, Real invR, Real& w, Real& f) const {
+        w = this->w(r);
+        f = fac(r, invR);
     }
     static constexpr bool kTensileCorrection = true;
 };

@@ -20,24 +20,20 @@ template <class Real> struct WendlandKernelT {
         return k;
     }
     COAST_HD Real w(Real r) const {
-        Real q = r / h;
+        Real q = r * invH;
         if (q >= Real(2)) return Real(0);
         Real t = Real(1) - Real(0.5) * q;
         Real t2 = t * t;
         return alpha * t2 * t2 * (Real(2) * q + Real(1));
     }
-    COAST_HD Real fac(Real r) const {
-        Real q = r / h;
-        if (q >= Real(2)) return Real(0);
-        Real t = Real(1) - Real(0.5) * q;
-        return -Real(5) * alpha / (h * h) * t * t * t;
-    }
+    // (1/r) dW/dr, so that grad W = fac * r_ab; Wendland's needs no 1/r (the pair loop's form takes it anyway).
     COAST_HD Real fac(Real r, Real /*invR*/) const {
         Real q = r * invH;
         if (q >= Real(2)) return Real(0);
         Real t = Real(1) - Real(0.5) * q;
         return facCoef * t * t * t;
     }
+    COAST_HD Real fac(Real r) const { return fac(r, Real(0)); }
     COAST_HD void wAndFac(Real r, Real invR, Real& w, Real& f) const {
         f = fac(r, invR);
         w = this->w(r);
