@@ -4,7 +4,6 @@
 #include <cuda_runtime.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <optional>
 #include <cstdio>
 #include <stdexcept>
@@ -112,7 +111,7 @@ using HitBuffer = uint32_t[kHitCapacity][kBlock];
 // cell rows as the CPU does. Each chunk of a row is first filtered into this thread's column of `hits`
 // and then evaluated, so the lanes of a warp run the pair physics together instead of one lane's hit
 // stalling the others' misses (about 1 candidate in 3 is a neighbour).
-template <bool Compact = true, class Pair>
+template <class Pair>
 __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__ posRho, uint32_t a, float4 pa4,
                                  bool withBoundary, float support2, HitBuffer& hits, Pair&& pair) {
     const uint32_t nc = uint32_t(v.grid.cellCount()), t = threadIdx.x;
@@ -120,15 +119,6 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
         v.grid, v.pos[a], withBoundary, [&](int c) { return v.start[c]; }, [&](int c) { return v.start[nc + c]; },
         [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
             const float ax = pa4.x - float(shift.x), ay = pa4.y - float(shift.y), az = pa4.z - float(shift.z);
-            if constexpr (!Compact) {  // the benchmark switch COAST_GPU_DIRECT
-                for (uint32_t b = b0; b < b1; ++b) {
-                    const float4 pb = posRho[b];
-                    const Vec3f dr{ax - pb.x, ay - pb.y, az - pb.z};
-                    const float r2 = norm2(dr);
-                    if (r2 < support2 && r2 >= 1e-18f) pair(b, dr, r2, bound);
-                }
-                return;
-            }
             for (uint32_t c0 = b0; c0 < b1; c0 += kHitCapacity) {
                 const uint32_t c1 = min(c0 + uint32_t(kHitCapacity), b1);
                 int count = 0;
@@ -149,7 +139,7 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
 }
 
 // One thread per particle gathers from its neighbours.
-template <bool Compact, class In>
+template <class In>
 __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const float4* __restrict__ posRho,
                                                    const float4* __restrict__ velPress, Vec3f* ace, float* arho,
                                                    float* stats) {
@@ -162,7 +152,7 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
         const Vec3f va{va4.x, va4.y, va4.z};
         const float rhoA = pa4.w, pA = va4.w;
         InteractionSums sum;
-        forEachNeighbour<Compact>(v, posRho, a, pa4, aFluid, in.support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
+        forEachNeighbour(v, posRho, a, pa4, aFluid, in.support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
             const float4 vb = velPress[b];
             const Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
             const float rhoB = posRho[b].w;
@@ -358,9 +348,6 @@ public:
         cudaDeviceProp prop{};
         CK(cudaGetDeviceProperties(&prop, device));
         name_ = std::string("GPU (CUDA, ") + prop.name + ")";
-        // Benchmark switch: COAST_GPU_DIRECT=1 evaluates each hit where it is found instead of compacting first.
-        const char* direct = std::getenv("COAST_GPU_DIRECT");
-        compact_ = !(direct && direct[0] == '1');
         grid_ = makeSimulationGrid(c);
         eos_ = TaitEos::make(c.b, c.rho0, c.gamma);
         size_t cap = s.idp.capacity();
@@ -436,8 +423,7 @@ public:
                                                     tau_.p);
             CK_LAUNCH("spsStress");
         }
-        if (compact_) interact<true><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p, stats_.p);
-        else interact<false><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p, stats_.p);
+        interact<<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p, stats_.p);
         CK_LAUNCH("interact");
         if (sps_) {
             spsAccelKernel<<<blocks(n_), kBlock>>>(in_.kernel, in_.support2, *sps_, view(), posRho_.p, tau_.p, ace_.p);
@@ -560,7 +546,6 @@ private:
     DeviceBuffer<SymTensor> tau_;
     DeviceBuffer<float4> posRho_, velPress_;
     float maxVel2Fluid_ = 0;
-    bool compact_ = true;
     std::optional<SpsTurbulence> sps_;
 };
 

@@ -53,9 +53,10 @@ COAST_HD void visitRowsAround(const CellGrid& g, const Vec3d& p, const Vec3d& ba
                 y = y < 0 ? y + g.ny : y - g.ny;
             }
             // The cells of this row within reach in x.
+            auto reaches = [&](int d) { const float gx = cellGap(ox, d, sx); return gx * gx < rem; };
             int kLo = 0, kHi = 0;
-            while (kLo < R && cellGap(ox, -(kLo + 1), sx) * cellGap(ox, -(kLo + 1), sx) < rem) ++kLo;
-            while (kHi < R && cellGap(ox, kHi + 1, sx) * cellGap(ox, kHi + 1, sx) < rem) ++kHi;
+            while (kLo < R && reaches(-(kLo + 1))) ++kLo;
+            while (kHi < R && reaches(kHi + 1)) ++kHi;
             int x0 = cx - kLo, x1 = cx + kHi;
             const int a0 = x0 < 0 ? 0 : x0, a1 = x1 > g.nx - 1 ? g.nx - 1 : x1;
             range(g.cellIndex(a0, y, z), g.cellIndex(a1, y, z) + 1, Vec3d{base.x, shy, shz});
