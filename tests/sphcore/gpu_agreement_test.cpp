@@ -122,6 +122,28 @@ static std::vector<double> positionsById(const std::string& path) {
     return byId;
 }
 
+// Runs a case for `steps` steps of DtFixed = dt on the CPU and the GPU; the largest difference of any
+// particle's position between the two.
+static double largestPositionDifference(const std::string& base, const std::string& dir, double dt, uint64_t steps) {
+    RunOptions o;
+    o.casePath = base;
+    o.tmax = double(steps) * dt - 1e-9;
+    o.tout = 1;
+    for (bool gpu : {false, true}) {
+        o.outDir = dir + (gpu ? "/gpu" : "/cpu");
+        o.gpu = gpu;
+        RunSummary s = Simulation(o).run();
+        EXPECT_EQ(s.steps, steps);
+        EXPECT_EQ(s.excluded, 0u);
+    }
+    auto a = positionsById(dir + "/cpu/data/" + partFileName(1));
+    auto b = positionsById(dir + "/gpu/data/" + partFileName(1));
+    EXPECT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
+    return worst;
+}
+
 TEST(GpuAgreement, SkewedPeriodicFlowHundredSteps) {
     // A layer driven along x through a box periodic in x (copies shifted by XPeriodicIncY = 0.05 m, not a whole
     // number of spacings) and y: the GPU's skewed-copy search and wrap against the CPU's, 100 fixed steps. The
@@ -139,22 +161,7 @@ TEST(GpuAgreement, SkewedPeriodicFlowHundredSteps) {
         c.parameter(k, v);
     std::string dir = test::scratchDir("gpu_skewed").string();
     std::string base = c.write(dir, "Skewed");
-    RunOptions o;
-    o.casePath = base;
-    o.tmax = 100 * 2e-4 - 1e-9;
-    o.tout = 1;
-    for (bool gpu : {false, true}) {
-        o.outDir = dir + (gpu ? "/gpu" : "/cpu");
-        o.gpu = gpu;
-        RunSummary s = Simulation(o).run();
-        ASSERT_EQ(s.steps, 100u);
-        ASSERT_EQ(s.excluded, 0u);
-    }
-    auto a = positionsById(dir + "/cpu/data/" + partFileName(1));
-    auto b = positionsById(dir + "/gpu/data/" + partFileName(1));
-    ASSERT_EQ(a.size(), b.size());
-    double worst = 0;
-    for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
+    const double worst = largestPositionDifference(base, dir, 2e-4, 100);
     std::printf("skewed periodic flow, 100 steps: largest CPU-GPU position difference %.3e m = %.3e dp\n", worst,
                 worst / dp);
     EXPECT_LT(worst, 1e-4 * dp);
@@ -171,21 +178,7 @@ TEST(GpuAgreement, StillTankHundredSteps) {
     c.parameter("SavePosDouble", "1");
     std::string dir = test::scratchDir("gpu_still").string();
     std::string base = c.write(dir, "Still");
-    RunOptions o;
-    o.casePath = base;
-    o.tmax = 100 * 1e-4 - 1e-9;
-    o.tout = 1;
-    for (bool gpu : {false, true}) {
-        o.outDir = dir + (gpu ? "/gpu" : "/cpu");
-        o.gpu = gpu;
-        RunSummary s = Simulation(o).run();
-        ASSERT_EQ(s.steps, 100u);
-    }
-    auto a = positionsById(dir + "/cpu/data/" + partFileName(1));
-    auto b = positionsById(dir + "/gpu/data/" + partFileName(1));
-    ASSERT_EQ(a.size(), b.size());
-    double worst = 0;
-    for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
+    const double worst = largestPositionDifference(base, dir, 1e-4, 100);
     std::printf("still tank, 100 steps: largest CPU-GPU position difference %.3e m = %.3e dp\n", worst, worst / dp);
     EXPECT_LT(worst, 1e-4 * dp);
 }

@@ -57,7 +57,9 @@ void checkTraversal(const Setup& su) {
         visitNeighbourRows(
             g, s.pos[a], true, [&](int c) { return cells.boundBegin(c); }, [&](int c) { return cells.fluidBegin(c); },
             [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
-                if (b0 < b1) EXPECT_EQ(bound, b1 <= nb) << "a range mixes boundary and fluid particles";
+                if (b0 < b1) {
+                    EXPECT_EQ(bound, b1 <= nb) << "a range mixes boundary and fluid particles";
+                }
                 for (uint32_t b = b0; b < b1; ++b) {
                     Vec3d d = s.pos[a] - (s.pos[b] + shift);
                     const bool self = b == a && shift.x == 0 && shift.y == 0 && shift.z == 0;

@@ -90,5 +90,7 @@ TEST(ShepardFilter, RestoresAPerturbedUniformField) {
     for (auto& r : s.rho) r = 1000.f;
     eval->shepard(s, cells);
     for (size_t i = 0; i < s.n; ++i)
-        if (interior(i)) ASSERT_NEAR(s.rho[i], 1000.f, 0.01f);
+        if (interior(i)) {
+            ASSERT_NEAR(s.rho[i], 1000.f, 0.01f);
+        }
 }
