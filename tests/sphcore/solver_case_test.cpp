@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/wait.h>
 
 #include "analysis/flow_metrics.h"
 #include "box_case.h"
@@ -396,4 +397,33 @@ TEST(SolverCases, BadCaseFilesAreClearErrors) {
     } catch (const FormatError& e) {
         EXPECT_NE(std::string(e.what()).find("NoParams.xml"), std::string::npos) << e.what();
     }
+}
+
+TEST(SolverCommandLine, CellModeChoosesTheCellsAndRejectsOthers) {
+    test::BoxCase c(0.05, true);
+    c.tankWalls({0, 0, 0}, {0.5, 0, 0.4}, 2);
+    c.fluidBlock({0.05, 0, 0.05}, {0.2, 0, 0.2});
+    commonParameters(c, "0.001", "0.001");
+    std::string dir = test::scratchDir("cellmode").string();
+    std::string base = c.write(dir, "Tank");
+    auto run = [&](const std::string& opt, const std::string& out, std::string& text) {
+        std::string cmd = (test::binaryDir() / "sphcore" / "sphcore").string() + " -cpu " + base + " " + out + " " +
+                          opt + " 2>&1";
+        FILE* p = popen(cmd.c_str(), "r");
+        char buf[4096];
+        size_t n;
+        while ((n = fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
+        int st = pclose(p);
+        return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    };
+    for (auto [opt, cells] : {std::pair{"-cellmode:half", "cell size h (-cellmode:half)"},
+                              {"-cellmode:full", "cell size 2h (-cellmode:full)"}, {"", "cell size 2h (-cellmode:full)"}}) {
+        std::string text;
+        EXPECT_EQ(run(opt, dir + "/out" + std::string(opt).substr(opt[0] ? 10 : 0), text), 0) << text;
+        EXPECT_NE(text.find(cells), std::string::npos) << opt << ": " << text;
+    }
+    std::string text;
+    EXPECT_NE(run("-cellmode:quarter", dir + "/bad", text), 0);
+    EXPECT_NE(text.find("-cellmode: expected half or full, not 'quarter'"), std::string::npos) << text;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
 }
