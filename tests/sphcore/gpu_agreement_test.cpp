@@ -123,7 +123,9 @@ static std::vector<double> positionsById(const std::string& path) {
 }
 
 // Runs a case for `steps` steps of DtFixed = dt on the CPU and the GPU; the largest difference of any
-// particle's position between the two.
+// particle's position between the two. On a periodic axis p and p + T are one point (T = the PeriXinc/
+// PeriYinc the Part file declares): a particle sitting on a periodic side may be wrapped by one backend and
+// not the other after a 1e-15 m difference, so each particle is compared with the nearest image.
 static double largestPositionDifference(const std::string& base, const std::string& dir, double dt, uint64_t steps) {
     RunOptions o;
     o.casePath = base;
@@ -136,11 +138,28 @@ static double largestPositionDifference(const std::string& base, const std::stri
         EXPECT_EQ(s.steps, steps);
         EXPECT_EQ(s.excluded, 0u);
     }
-    auto a = positionsById(dir + "/cpu/data/" + partFileName(1));
+    const std::string cpuPart = dir + "/cpu/data/" + partFileName(1);
+    auto a = positionsById(cpuPart);
     auto b = positionsById(dir + "/gpu/data/" + partFileName(1));
     EXPECT_EQ(a.size(), b.size());
+    const PartRootInfo st = PartDataFile::open(cpuPart).info();
+    std::vector<Double3> images{{0, 0, 0}};
+    for (const Double3& t : {st.periXinc, st.periYinc, st.periZinc}) {
+        if (t[0] == 0 && t[1] == 0 && t[2] == 0) continue;
+        for (size_t k = images.size(); k-- > 0;)
+            for (double sign : {-1.0, 1.0})
+                images.push_back({images[k][0] + sign * t[0], images[k][1] + sign * t[1], images[k][2] + sign * t[2]});
+    }
     double worst = 0;
-    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
+    for (size_t i = 0; i + 2 < std::min(a.size(), b.size()); i += 3) {
+        double best = 1e300;
+        for (const Double3& t : images) {
+            double d = 0;
+            for (int k = 0; k < 3; ++k) d = std::max(d, std::fabs(a[i + k] - b[i + k] - t[k]));
+            best = std::min(best, d);
+        }
+        worst = std::max(worst, best);
+    }
     return worst;
 }
 
