@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <optional>
+#include <type_traits>
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -138,11 +140,21 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
         });
 }
 
-// One thread per particle gathers from its neighbours.
-template <class In>
+// Laminar+SPS in the force pass: each particle's T = tau/rho of the previous evaluation in the current order
+// (zero for boundaries), and where each fluid particle's next stress is kept, by particle id.
+struct SpsView {
+    SpsTurbulence sps;
+    const SymTensor* tau;
+    SymTensor* tauById;
+    const uint32_t* idp;
+};
+
+// One thread per particle gathers from its neighbours; with kSps the SPS stress divergence and strain rate
+// come from the same traversal.
+template <class In, bool kSps>
 __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const float4* __restrict__ posRho,
                                                    const float4* __restrict__ velPress, Vec3f* ace, float* arho,
-                                                   float* stats) {
+                                                   float* stats, SpsView turbulence) {
     __shared__ HitBuffer hits;
     uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
     float myAce = 0.f, myVisc = 0.f, myVel = 0.f;
@@ -152,18 +164,30 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
         const Vec3f va{va4.x, va4.y, va4.z};
         const float rhoA = pa4.w, pA = va4.w;
         InteractionSums sum;
+        SpsPairSums turb;
+        if constexpr (kSps)
+            if (aFluid) turb.taOverRho = scaled(turbulence.tau[a], 1.f / rhoA);
         forEachNeighbour(v, posRho, a, pa4, aFluid, in.support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
             const float4 vb = velPress[b];
             const Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
             const float rhoB = posRho[b].w;
-            if (!aFluid) in.boundaryFrom(dr, r2, dv, v.massFluid, sum);
-            else if (bound) in.fluidFrom(dr, r2, dv, rhoA, pA, rhoB, vb.w, v.massBound, true, sum);
-            else in.fluidFrom(dr, r2, dv, rhoA, pA, rhoB, vb.w, v.massFluid, false, sum);
+            if (!aFluid) {
+                in.boundaryFrom(dr, r2, dv, v.massFluid, sum);
+                return;
+            }
+            const float massB = bound ? v.massBound : v.massFluid;
+            const PairFactors f = in.fluidFrom(dr, r2, dv, rhoA, pA, rhoB, vb.w, massB, bound, sum);
+            if constexpr (kSps) turb.add(turbulence.sps, turbulence.tau[b], dv, dr, f.fac, f.invRhoB, massB);
         });
         if (aFluid) {
             myAce = sqrtf(norm2(sum.ace));
             myVel = norm2(va);
-            ace[a] = sum.ace + v.gravity;
+            Vec3f total = sum.ace + v.gravity;
+            if constexpr (kSps) {
+                total += turb.ace;
+                turbulence.tauById[turbulence.idp[a]] = turbulence.sps.stress(turb.strain);
+            }
+            ace[a] = total;
         } else {
             ace[a] = Vec3f{0.f, 0.f, 0.f};
         }
@@ -182,7 +206,8 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
     }
 }
 
-// SPS pass 1: each fluid particle's sub-particle stress from its velocity gradient.
+// Each fluid particle's SPS stress from the velocities now: the extra traversal run at the start and after
+// each output (see ForceEvaluator::refreshTurbulence).
 template <class Kernel>
 __global__ void __launch_bounds__(kBlock) spsStressKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v,
                                                           const float4* __restrict__ posRho,
@@ -192,7 +217,7 @@ __global__ void __launch_bounds__(kBlock) spsStressKernel(Kernel k, float suppor
     if (a >= v.n) return;
     if (a < v.nb) { tau[a] = SymTensor{}; return; }
     const float4 pa4 = posRho[a], va4 = velPress[a];
-    VelocityGradient g;
+    StrainRate g;
     forEachNeighbour(v, posRho, a, pa4, true, support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
         const float4 vb = velPress[b];
         g.add(Vec3f{vb.x - va4.x, vb.y - va4.y, vb.z - va4.z}, dr, k.fac(sqrtf(r2)),
@@ -201,22 +226,10 @@ __global__ void __launch_bounds__(kBlock) spsStressKernel(Kernel k, float suppor
     tau[a] = sps.stress(g);
 }
 
-// SPS pass 2: divergence of the stress added to the fluid accelerations.
-template <class Kernel>
-__global__ void __launch_bounds__(kBlock) spsAccelKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v,
-                                                         const float4* __restrict__ posRho, const SymTensor* tau,
-                                                         Vec3f* ace) {
-    __shared__ HitBuffer hits;
-    uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
-    if (a < v.nb || a >= v.n) return;
-    const float4 pa4 = posRho[a];
-    const SymTensor ta = tau[a];
-    const float rhoA = pa4.w;
-    Vec3f acc{0.f, 0.f, 0.f};
-    forEachNeighbour(v, posRho, a, pa4, true, support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
-        acc += sps.accel(ta, rhoA, tau[b], posRho[b].w, bound ? v.massBound : v.massFluid, dr, k.fac(sqrtf(r2)));
-    });
-    ace[a] += acc;
+// The previous evaluation's stresses, kept by particle id, in this evaluation's order.
+__global__ void gatherStress(const SymTensor* tauById, const uint32_t* idp, uint32_t nb, uint32_t n, SymTensor* tau) {
+    uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n) tau[i] = i < nb ? SymTensor{} : tauById[idp[i]];
 }
 
 template <class Kernel>
@@ -366,6 +379,9 @@ public:
         if (c.visco == ViscoKind::LaminarSps) {
             sps_ = SpsTurbulence::make(c.dp, c.twoD);
             tau_.alloc(cap);
+            uint32_t maxId = 0;
+            for (size_t i = 0; i < s.n; ++i) maxId = std::max(maxId, s.idp[i]);
+            tauById_.alloc(size_t(maxId) + 1);
         }
         count_.alloc(1);
         size_t tmp = 0;
@@ -381,7 +397,8 @@ public:
     size_t bytesPerParticle() const override {
         return 2 * (sizeof(uint32_t) + 2 * sizeof(Vec3d) + 2 * sizeof(Vec3f) + 2 * sizeof(float))  // state + sort copies
                + sizeof(Vec3f) + 2 * sizeof(float) + 4 * sizeof(uint32_t)                       // forces, sort keys
-               + 2 * sizeof(float4);                                                          // packed for the loop
+               + 2 * sizeof(float4)                                                           // packed for the loop
+               + (sps_ ? 2 * sizeof(SymTensor) : 0);                                          // SPS stresses
     }
 
     void fromHost() override {
@@ -418,17 +435,7 @@ public:
                                                 velPress_.p, n_);
         CK_LAUNCH("packInteraction");
         CK(cudaMemsetAsync(stats_.p, 0, 3 * sizeof(float)));
-        if (sps_) {
-            spsStressKernel<<<blocks(n_), kBlock>>>(in_.kernel, in_.support2, *sps_, view(), posRho_.p, velPress_.p,
-                                                    tau_.p);
-            CK_LAUNCH("spsStress");
-        }
-        interact<<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p, stats_.p);
-        CK_LAUNCH("interact");
-        if (sps_) {
-            spsAccelKernel<<<blocks(n_), kBlock>>>(in_.kernel, in_.support2, *sps_, view(), posRho_.p, tau_.p, ace_.p);
-            CK_LAUNCH("spsAccel");
-        }
+        launchInteract();
         float st[3];
         CK(cudaMemcpy(st, stats_.p, sizeof st, cudaMemcpyDeviceToHost));
         maxVel2Fluid_ = st[2];
@@ -458,6 +465,8 @@ public:
         symplecticCorrectKernel<<<blocks(n_), kBlock>>>(stepArrays(), dt);
         CK_LAUNCH("symplecticCorrect");
     }
+
+    void refreshTurbulence() override { freshStress_ = true; }
 
     void shepard() override {
         sortByCell();
@@ -499,6 +508,27 @@ private:
     StepArrays stepArrays() {
         return {n_, nb_, pos_.p, posPre_.p, vel_.p, velPre_.p, rho_.p, rhoPre_.p, ace_.p, arho_.p, float(c_.rho0),
                 c_.twoD, c_.data2dPosY, grid_};
+    }
+
+    void launchInteract() {
+        if constexpr (std::is_same_v<typename In::ViscoType, LaminarViscosity>) {
+            if (sps_) {
+                if (freshStress_)
+                    spsStressKernel<<<blocks(n_), kBlock>>>(in_.kernel, in_.support2, *sps_, view(), posRho_.p,
+                                                            velPress_.p, tau_.p);
+                else
+                    gatherStress<<<blocks(n_), kBlock>>>(tauById_.p, idp_.p, nb_, n_, tau_.p);
+                CK_LAUNCH(freshStress_ ? "spsStress" : "gatherStress");
+                freshStress_ = false;
+                interact<In, true><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p,
+                                                           stats_.p, SpsView{*sps_, tau_.p, tauById_.p, idp_.p});
+                CK_LAUNCH("interact");
+                return;
+            }
+        }
+        interact<In, false><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p, stats_.p,
+                                                    SpsView{});
+        CK_LAUNCH("interact");
     }
 
     // Radix sort of (cell key, index), then every array gathered into the sorted order.
@@ -543,7 +573,8 @@ private:
     DeviceBuffer<float> rho_, rhoAlt_, rhoPre_, rhoPreAlt_, arho_, press_, stats_;
     DeviceBuffer<uint8_t> sortTemp_;
     DeviceBuffer<RigidMotionStep> motion_;
-    DeviceBuffer<SymTensor> tau_;
+    DeviceBuffer<SymTensor> tau_, tauById_;  // this evaluation's order; the next evaluation's, by particle id
+    bool freshStress_ = true;
     DeviceBuffer<float4> posRho_, velPress_;
     float maxVel2Fluid_ = 0;
     std::optional<SpsTurbulence> sps_;

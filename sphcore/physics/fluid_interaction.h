@@ -13,17 +13,24 @@ struct InteractionSums {
     float viscdt = 0.f;        // max h (v_ab . r_ab)/(r^2+eta^2), for the time step
 };
 
+// What one pair evaluation computed that other terms of the same pair reuse.
+struct PairFactors {
+    float fac;      // gradW = fac * (r_a - r_b)
+    float invRhoB;  // 1 / rho_b
+};
+
 // The pair terms of weakly compressible SPH (momentum with tensile correction, viscosity, continuity
 // with density diffusion), for one choice of kernel, viscosity and diffusion fixed at compile time.
 template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
+    using ViscoType = Visco;
     Kernel kernel;
     Visco visco;
     Diffusion diffusion;
     float h = 0, eta2 = 0, support2 = 0;
 
     // Fluid particle a gathers from neighbour b (fluid or boundary); dr = r_a - r_b, dv = v_a - v_b.
-    COAST_HD void fluidFrom(Vec3f dr, float r2, Vec3f dv, float rhoA, float pA, float rhoB, float pB, float massB,
-                            bool bIsBoundary, InteractionSums& s) const {
+    COAST_HD PairFactors fluidFrom(Vec3f dr, float r2, Vec3f dv, float rhoA, float pA, float rhoB, float pB,
+                                   float massB, bool bIsBoundary, InteractionSums& s) const {
         // One reciprocal square root and two reciprocals serve every term of the pair.
         const float invR = reciprocalSqrt(r2), r = r2 * invR;
         const float invRhoB = 1.f / rhoB, invR2eta = 1.f / (r2 + eta2);
@@ -43,6 +50,7 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
         s.nearBoundary = s.nearBoundary || bIsBoundary;
         float vdt = h * dvdr * invR2eta;
         s.viscdt = vdt > s.viscdt ? vdt : s.viscdt;
+        return {fac, invRhoB};
     }
 
     // drho/dt of a fluid particle once all neighbours are gathered. The fluid-only ("inner") diffusion

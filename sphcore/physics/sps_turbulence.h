@@ -13,15 +13,19 @@ struct SymTensor {
     float xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
 };
 
-struct VelocityGradient {
-    float g[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // g[3i+j] = dv_i/dx_j
+// Symmetric part of the SPH velocity gradient, S_ij = (dv_i/dx_j + dv_j/dx_i) / 2, gathered pair by pair.
+struct StrainRate {
+    float xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
 
     // Neighbour b with volume vb: dv_i/dx_j += vb (v_b - v_a)_i dW/dx_j, gradW = fac * (r_a - r_b).
     COAST_HD void add(Vec3f dvBA, Vec3f dr, float fac, float vb) {
-        const float gx = fac * dr.x * vb, gy = fac * dr.y * vb, gz = fac * dr.z * vb;
-        g[0] += dvBA.x * gx; g[1] += dvBA.x * gy; g[2] += dvBA.x * gz;
-        g[3] += dvBA.y * gx; g[4] += dvBA.y * gy; g[5] += dvBA.y * gz;
-        g[6] += dvBA.z * gx; g[7] += dvBA.z * gy; g[8] += dvBA.z * gz;
+        const float f = fac * vb, gx = f * dr.x, gy = f * dr.y, gz = f * dr.z;
+        xx += dvBA.x * gx;
+        yy += dvBA.y * gy;
+        zz += dvBA.z * gz;
+        xy += 0.5f * (dvBA.x * gy + dvBA.y * gx);
+        xz += 0.5f * (dvBA.x * gz + dvBA.z * gx);
+        yz += 0.5f * (dvBA.y * gz + dvBA.z * gy);
     }
 };
 
@@ -35,11 +39,9 @@ struct SpsTurbulence {
         return {float(0.12 * 0.12 * dl * dl), float(0.0066 * dl * dl)};
     }
 
-    // tau / rho of a particle from its velocity gradient.
-    COAST_HD SymTensor stress(const VelocityGradient& v) const {
-        const float* g = v.g;
-        float sxx = g[0], syy = g[4], szz = g[8];
-        float sxy = 0.5f * (g[1] + g[3]), sxz = 0.5f * (g[2] + g[6]), syz = 0.5f * (g[5] + g[7]);
+    // tau / rho of a particle from its strain rate.
+    COAST_HD SymTensor stress(const StrainRate& v) const {
+        const float sxx = v.xx, syy = v.yy, szz = v.zz, sxy = v.xy, sxz = v.xz, syz = v.yz;
         float s2 = 2.f * (sxx * sxx + syy * syy + szz * szz + 2.f * (sxy * sxy + sxz * sxz + syz * syz));
         float smod = sqrtf(s2);
         float nut = smag * smod;
@@ -54,17 +56,36 @@ struct SpsTurbulence {
         return t;
     }
 
-    // dv_a/dt from b: m_b (tau_a/rho_a + tau_b/rho_b) . gradW / ... with tau stored as tau/rho,
-    // i.e. m_b (T_a/rho_a + T_b/rho_b) . gradW where T = tau/rho.
-    COAST_HD Vec3f accel(const SymTensor& ta, float rhoA, const SymTensor& tb, float rhoB, float massB, Vec3f dr,
+    // dv_a/dt from b with tau stored as T = tau/rho: the SPH divergence m_b (tau_a/rho_a^2 + tau_b/rho_b^2) . gradW
+    // = m_b (T_a/rho_a + T_b/rho_b) . gradW; taOverRhoA = T_a/rho_a is formed once per particle.
+    COAST_HD Vec3f accel(const SymTensor& taOverRhoA, const SymTensor& tb, float invRhoB, float massB, Vec3f dr,
                          float fac) const {
-        const float ia = 1.f / rhoA, ib = 1.f / rhoB;
         const float gx = fac * dr.x, gy = fac * dr.y, gz = fac * dr.z;
-        const float xx = ta.xx * ia + tb.xx * ib, xy = ta.xy * ia + tb.xy * ib, xz = ta.xz * ia + tb.xz * ib;
-        const float yy = ta.yy * ia + tb.yy * ib, yz = ta.yz * ia + tb.yz * ib, zz = ta.zz * ia + tb.zz * ib;
-        // tau/rho^2 = T/rho: the SPH divergence sum m_b (tau_a/rho_a^2 + tau_b/rho_b^2) . gradW.
+        const SymTensor& a = taOverRhoA;
+        const float xx = a.xx + tb.xx * invRhoB, xy = a.xy + tb.xy * invRhoB, xz = a.xz + tb.xz * invRhoB;
+        const float yy = a.yy + tb.yy * invRhoB, yz = a.yz + tb.yz * invRhoB, zz = a.zz + tb.zz * invRhoB;
         return {massB * (xx * gx + xy * gy + xz * gz), massB * (xy * gx + yy * gy + yz * gz),
                 massB * (xz * gx + yz * gy + zz * gz)};
+    }
+};
+
+COAST_HD SymTensor scaled(const SymTensor& t, float f) {
+    return {t.xx * f, t.xy * f, t.xz * f, t.yy * f, t.yz * f, t.zz * f};
+}
+
+// The turbulence a fluid particle gathers in the force pass (DualSPHysics's scheme): the divergence of the
+// stresses of the previous evaluation, and the strain rate from which its next stress is formed, in one
+// neighbour traversal instead of a stress pass before the forces and a divergence pass after them.
+struct SpsPairSums {
+    SymTensor taOverRho;  // T_a / rho_a, T = tau/rho of the previous evaluation
+    StrainRate strain;
+    Vec3f ace{0.f, 0.f, 0.f};
+
+    // dv = v_a - v_b, dr = r_a - r_b, fac and 1/rho_b as the pair physics computed them.
+    COAST_HD void add(const SpsTurbulence& sps, const SymTensor& tb, Vec3f dv, Vec3f dr, float fac, float invRhoB,
+                      float massB) {
+        strain.add(Vec3f{-dv.x, -dv.y, -dv.z}, dr, fac, massB * invRhoB);
+        ace += sps.accel(taOverRho, tb, invRhoB, massB, dr, fac);
     }
 };
 

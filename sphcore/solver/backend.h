@@ -21,6 +21,8 @@ public:
     // Predictor, second force evaluation and corrector; the step-start forces are already computed.
     virtual void symplectic(double dt) = 0;
     virtual void shepard() = 0;
+    // Laminar+SPS: the next force evaluation forms the stresses from the velocities then (see ForceEvaluator).
+    virtual void refreshTurbulence() {}
     // Imposed motion of moving boundary blocks over one step (positions and velocities).
     virtual void moveBoundaries(const std::vector<RigidMotionStep>& steps) = 0;
     // True when some particle leaves the domain, leaves the density range or is broken: the host state is

@@ -18,6 +18,7 @@ public:
     void verlet(double dt, bool euler) override;
     void symplectic(double dt) override;
     void shepard() override;
+    void refreshTurbulence() override { eval_->refreshTurbulence(); }
     void moveBoundaries(const std::vector<RigidMotionStep>& steps) override;
     bool flagExclusions() override { return true; }  // the host check is cheap
     void toHost() override {}

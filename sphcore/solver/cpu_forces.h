@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "../physics/fluid_interaction.h"
+#include "../physics/sps_turbulence.h"
 #include "cell_list.h"
 #include "neighbour_visit.h"
 #include "particle_state.h"
@@ -15,11 +16,21 @@ struct ForceStats {
     double maxViscDt = 0;  // over interacting pairs
 };
 
+// Laminar+SPS in the force pass: every particle's stress T = tau/rho from the previous evaluation, in the
+// current order (zero for boundaries), and where each fluid particle's next stress is kept, by particle id.
+struct SpsArrays {
+    SpsTurbulence sps;
+    const SymTensor* tau;
+    SymTensor* tauById;
+};
+
 // Gather-only neighbour loop on the host: each particle sums what its neighbours do to it, so no
-// two threads write the same particle. The physics comes from `In` (a FluidInteraction).
-template <class In>
+// two threads write the same particle. The physics comes from `In` (a FluidInteraction); with kSps the
+// SPS stress divergence and strain rate are gathered in the same traversal.
+template <class In, bool kSps = false>
 ForceStats computeForcesCpu(const In& in, const TaitEos& eos, const ParticleState& s, const CellList& cells,
-                            float massBound, float massFluid, std::vector<float>& press, ForceArrays& out) {
+                            float massBound, float massFluid, std::vector<float>& press, ForceArrays& out,
+                            const SpsArrays* turbulence = nullptr) {
     const size_t n = s.n, nb = s.nBound;
     #pragma omp parallel for schedule(static)
     for (long long i = 0; i < (long long)n; ++i) press[i] = eos.pressure(s.rho[i]);
@@ -35,6 +46,9 @@ ForceStats computeForcesCpu(const In& in, const TaitEos& eos, const ParticleStat
         const Vec3f va = s.vel[a];
         const float rhoA = s.rho[a], pA = press[a];
         InteractionSums sum;
+        SpsPairSums turb;
+        if constexpr (kSps)
+            if (aFluid) turb.taOverRho = scaled(turbulence->tau[a], 1.f / rhoA);
         // Boundary particles gather from fluid only (dynamic boundaries); fluid gathers from both.
         visitNeighbourRows(cells.grid(), pa, aFluid, bs, fs, [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
             const Vec3d pas = pa - shift;  // a's image seen from this range
@@ -48,16 +62,22 @@ ForceStats computeForcesCpu(const In& in, const TaitEos& eos, const ParticleStat
             };
             if (!aFluid)
                 loop([&](uint32_t b, Vec3f dr, float r2) { in.boundaryFrom(dr, r2, va - s.vel[b], massFluid, sum); });
-            else if (bound)
+            else {
+                const float massB = bound ? massBound : massFluid;
                 loop([&](uint32_t b, Vec3f dr, float r2) {
-                    in.fluidFrom(dr, r2, va - s.vel[b], rhoA, pA, s.rho[b], press[b], massBound, true, sum);
+                    const Vec3f dv = va - s.vel[b];
+                    const PairFactors f = in.fluidFrom(dr, r2, dv, rhoA, pA, s.rho[b], press[b], massB, bound, sum);
+                    if constexpr (kSps) turb.add(turbulence->sps, turbulence->tau[b], dv, dr, f.fac, f.invRhoB, massB);
                 });
-            else
-                loop([&](uint32_t b, Vec3f dr, float r2) {
-                    in.fluidFrom(dr, r2, va - s.vel[b], rhoA, pA, s.rho[b], press[b], massFluid, false, sum);
-                });
+            }
         });
         out.ace[a] = aFluid ? sum.ace : Vec3f{0.f, 0.f, 0.f};
+        if constexpr (kSps) {
+            if (aFluid) {
+                out.ace[a] += turb.ace;
+                turbulence->tauById[s.idp[a]] = turbulence->sps.stress(turb.strain);
+            }
+        }
         out.arho[a] = aFluid ? in.densityRate(sum) : sum.arho;
         if (aFluid) maxAce = std::max(maxAce, double(std::sqrt(norm2(sum.ace))));
         maxVisc = std::max(maxVisc, double(sum.viscdt));

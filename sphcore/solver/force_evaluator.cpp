@@ -1,5 +1,6 @@
 #include "force_evaluator.h"
 
+#include <algorithm>
 #include <optional>
 
 #include "../physics/shepard_filter.h"
@@ -18,21 +19,32 @@ public:
 
     ForceStats compute(const ParticleState& s, const CellList& cells, ForceArrays& out) override {
         if (press_.size() < s.n) press_.resize(s.idp.capacity());
-        if (sps_) spsStress(s, cells);
-        ForceStats st = computeForcesCpu(in_, eos_, s, cells, mb_, mf_, press_, out);
-        if (sps_) spsAccel(s, cells, out);
-        return st;
+        if (!sps_) return computeForcesCpu(in_, eos_, s, cells, mb_, mf_, press_, out);
+        if (tau_.size() < s.n) tau_.resize(s.idp.capacity());
+        if (tauById_.empty()) {
+            uint32_t maxId = 0;
+            for (size_t i = 0; i < s.n; ++i) maxId = std::max(maxId, s.idp[i]);
+            tauById_.assign(size_t(maxId) + 1, SymTensor{});
+        }
+        if (fresh_) freshStress(s, cells);
+        else
+            for (size_t a = 0; a < s.n; ++a) tau_[a] = a < s.nBound ? SymTensor{} : tauById_[s.idp[a]];
+        fresh_ = false;
+        const SpsArrays turbulence{*sps_, tau_.data(), tauById_.data()};
+        return computeForcesCpu<In, true>(in_, eos_, s, cells, mb_, mf_, press_, out, &turbulence);
     }
 
-    // SPS pass 1: the stress of every fluid particle from its velocity gradient.
-    void spsStress(const ParticleState& s, const CellList& cells) {
-        if (tau_.size() < s.n) tau_.resize(s.idp.capacity());
+    void refreshTurbulence() override { fresh_ = true; }
+
+    // The stress of every fluid particle from the velocities now, in an extra traversal: used at the start
+    // and after each output, so that a run restarted from a Part continues exactly as the unbroken run.
+    void freshStress(const ParticleState& s, const CellList& cells) {
         const auto bs = [&](int c) { return cells.boundBegin(c); };
         const auto fs = [&](int c) { return cells.fluidBegin(c); };
         #pragma omp parallel for schedule(dynamic, 256)
         for (long long ia = (long long)s.nBound; ia < (long long)s.n; ++ia) {
             size_t a = size_t(ia);
-            VelocityGradient g;
+            StrainRate g;
             visitNeighbourRows(cells.grid(), s.pos[a], true, bs, fs, [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
                 for (uint32_t b = b0; b < b1; ++b) {
                     Vec3f dr = toFloat(s.pos[a] - s.pos[b] - shift);
@@ -44,27 +56,6 @@ public:
             tau_[a] = sps_->stress(g);
         }
         for (size_t a = 0; a < s.nBound; ++a) tau_[a] = SymTensor{};
-    }
-
-    // SPS pass 2: the divergence of the stress added to the fluid accelerations.
-    void spsAccel(const ParticleState& s, const CellList& cells, ForceArrays& out) {
-        const auto bs = [&](int c) { return cells.boundBegin(c); };
-        const auto fs = [&](int c) { return cells.fluidBegin(c); };
-        #pragma omp parallel for schedule(dynamic, 256)
-        for (long long ia = (long long)s.nBound; ia < (long long)s.n; ++ia) {
-            size_t a = size_t(ia);
-            Vec3f acc{0.f, 0.f, 0.f};
-            visitNeighbourRows(cells.grid(), s.pos[a], true, bs, fs, [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
-                for (uint32_t b = b0; b < b1; ++b) {
-                    Vec3f dr = toFloat(s.pos[a] - s.pos[b] - shift);
-                    float r2 = norm2(dr);
-                    if (r2 >= in_.support2 || r2 < 1e-18f) continue;
-                    acc += sps_->accel(tau_[a], s.rho[a], tau_[b], s.rho[b], bound ? mb_ : mf_, dr,
-                                       in_.kernel.fac(std::sqrt(r2)));
-                }
-            });
-            out.ace[a] += acc;
-        }
     }
 
     void shepard(ParticleState& s, const CellList& cells) override {
@@ -97,7 +88,8 @@ private:
     float mb_, mf_;
     std::optional<SpsTurbulence> sps_;
     std::vector<float> press_, rhoNew_;
-    std::vector<SymTensor> tau_;
+    std::vector<SymTensor> tau_, tauById_;  // this evaluation's order; the next evaluation's, by particle id
+    bool fresh_ = true;
 };
 
 }  // namespace

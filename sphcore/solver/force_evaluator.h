@@ -15,6 +15,9 @@ public:
     virtual ForceStats compute(const ParticleState& s, const CellList& cells, ForceArrays& out) = 0;
     // Shepard filter of the fluid densities (writes s.rho of fluid particles).
     virtual void shepard(ParticleState& s, const CellList& cells) = 0;
+    // The next evaluation forms the SPS stresses from the velocities then instead of reusing the previous
+    // evaluation's (at outputs, so that a restart from the Part file continues identically).
+    virtual void refreshTurbulence() {}
 };
 
 std::unique_ptr<ForceEvaluator> makeCpuForceEvaluator(const SimConfig& c);

@@ -196,6 +196,7 @@ RunSummary Simulation::run() {
                          time_, (unsigned long long)stepCount_, s_.n, nout, dtSum / double(dtCount), wall, eta);
                 while (nextOut <= time_ + 1e-12) nextOut += c_.timeOut;
                 eulerNext_ = true;
+                backend_->refreshTurbulence();
                 dtSum = 0; dtCount = 0; dtLo = 1e30; dtHi = 0;
             }
         }

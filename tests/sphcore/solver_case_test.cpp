@@ -248,14 +248,10 @@ TEST(SolverCases, SkewedPeriodicLayerStaysStill) {
     EXPECT_LT(m.maxSpeed, 0.01 * std::sqrt(9.81 * depth));
 }
 
-TEST(SolverCases, RestartGivesTheSameResult) {
-    const double dp = 0.02;
-    test::BoxCase c(dp, true);
-    c.tankWalls({0, 0, 0}, {1.0, 0, 0.6}, 2);
-    c.fluidBlock({dp, 0, dp}, {0.3, 0, 0.4});
-    commonParameters(c, "0.2", "0.1");
+// Runs the case to 0.2 s, restarts it from Part 1 (0.1 s) and expects Part 2 of both runs to be identical.
+static void expectRestartIdentical(test::BoxCase& c, const std::string& name) {
     c.parameter("SavePosDouble", "1");
-    std::string dir = test::scratchDir("restart").string();
+    std::string dir = test::scratchDir(name).string();
     std::string base = c.write(dir, "Restart");
     RunSummary full = runCase(base, dir + "/full");
     ASSERT_FALSE(full.unstable);
@@ -273,8 +269,34 @@ TEST(SolverCases, RestartGivesTheSameResult) {
     auto [sb, pb, vb] = load(dir + "/again/data/" + partFileName(2));
     EXPECT_EQ(sa.step, sb.step);
     EXPECT_EQ(sa.timeStep, sb.timeStep);
+    double worst = 0;
+    for (size_t i = 0; i < std::min(pa.size(), pb.size()); ++i) worst = std::max(worst, std::fabs(pa[i] - pb[i]));
+    std::printf("%s: largest position difference between the unbroken and the restarted run %.3e m\n", name.c_str(),
+                worst);
     EXPECT_EQ(pa, pb);
     EXPECT_EQ(va, vb);
+}
+
+TEST(SolverCases, RestartGivesTheSameResult) {
+    const double dp = 0.02;
+    test::BoxCase c(dp, true);
+    c.tankWalls({0, 0, 0}, {1.0, 0, 0.6}, 2);
+    c.fluidBlock({dp, 0, dp}, {0.3, 0, 0.4});
+    commonParameters(c, "0.2", "0.1");
+    expectRestartIdentical(c, "restart");
+}
+
+TEST(SolverCases, RestartGivesTheSameResultWithLaminarSps) {
+    // The SPS stresses carry over from one force evaluation to the next; the run forms them afresh after
+    // each output, as a restart from that output does, so the two stay identical.
+    const double dp = 0.02;
+    test::BoxCase c(dp, true);
+    c.tankWalls({0, 0, 0}, {1.0, 0, 0.6}, 2);
+    c.fluidBlock({dp, 0, dp}, {0.3, 0, 0.4});
+    commonParameters(c, "0.2", "0.1");
+    for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "2"}, {"Visco", "1e-6"}})
+        c.parameter(k, v);
+    expectRestartIdentical(c, "restart_sps");
 }
 
 TEST(SolverCases, UnknownParameterIsAWarning) {

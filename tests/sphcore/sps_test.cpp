@@ -16,8 +16,8 @@ TEST(SpsTurbulence, StressOfASimpleShear) {
     EXPECT_NEAR(sps.smag, 0.12 * 0.12 * dl * dl, 1e-12);
     EXPECT_NEAR(sps.blin, 0.0066 * dl * dl, 1e-12);
     const float G = 3.f;
-    VelocityGradient g;
-    g.g[2] = G;  // dvx/dz
+    StrainRate g;
+    g.xz = G / 2;  // dvx/dz = G
     SymTensor t = sps.stress(g);
     EXPECT_NEAR(t.xz, sps.smag * G * G, 1e-9);
     EXPECT_NEAR(t.xx, -(2.0 / 3.0) * sps.blin * G * G, 1e-12);
@@ -26,12 +26,12 @@ TEST(SpsTurbulence, StressOfASimpleShear) {
     EXPECT_EQ(t.yz, 0.f);
 }
 
-// The SPH velocity gradient on a full lattice recovers a linear field's gradient.
-TEST(SpsTurbulence, LatticeVelocityGradient) {
+// The SPH strain rate on a full lattice recovers a linear field's: v_x = G z gives S_xz = G/2, no diagonal.
+TEST(SpsTurbulence, LatticeStrainRate) {
     const double dp = 0.01, h = 1.5 * dp;
     WendlandKernel k = WendlandKernel::make(h, false);
     const float G = 2.f, V = float(dp * dp * dp);
-    VelocityGradient g;
+    StrainRate g;
     for (int i = -3; i <= 3; ++i)
         for (int j = -3; j <= 3; ++j)
             for (int l = -3; l <= 3; ++l) {
@@ -42,7 +42,9 @@ TEST(SpsTurbulence, LatticeVelocityGradient) {
                 Vec3f vb{G * float(l * dp), 0.f, 0.f};  // v_x = G z at b
                 g.add(vb, dr, k.fac(r), V);
             }
-    EXPECT_NEAR(g.g[2], G, 0.03 * G);  // dvx/dz
-    EXPECT_NEAR(g.g[0], 0.f, 1e-4);
-    EXPECT_NEAR(g.g[8], 0.f, 1e-4);
+    EXPECT_NEAR(g.xz, G / 2, 0.03 * G / 2);
+    EXPECT_NEAR(g.xx, 0.f, 1e-4);
+    EXPECT_NEAR(g.zz, 0.f, 1e-4);
+    EXPECT_NEAR(g.xy, 0.f, 1e-4);
+    EXPECT_NEAR(g.yz, 0.f, 1e-4);
 }

@@ -22,7 +22,12 @@ public:
     void movingBlock(const bi4::Double3& lo, const bi4::Double3& hi);
     // XML inserted under <execution> (e.g. "<motion>...</motion>" or "<special>...</special>").
     void executionXml(const std::string& fragment) { extraXml_.push_back(fragment); }
-    void parameter(const std::string& key, const std::string& value) { params_.emplace_back(key, value); }
+    // Sets a <parameter>; a key given again replaces the earlier value.
+    void parameter(const std::string& key, const std::string& value) {
+        for (auto& [k, v] : params_)
+            if (k == key) { v = value; return; }
+        params_.emplace_back(key, value);
+    }
     // <simulationdomain><posmax z="..."/> (e.g. "default + 100%"): room above the water, as real cases leave.
     void domainTop(const std::string& z) { domainTopZ_ = z; }
     // Speed of sound coefficient as in constantsdef (cs0 = coefsound * sqrt(g * hswl)).
