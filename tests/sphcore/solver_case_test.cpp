@@ -46,16 +46,27 @@ void commonParameters(test::BoxCase& c, const char* tmax, const char* tout) {
 
 }  // namespace
 
-TEST(SolverCases, StillWaterTank2DFiveSeconds) {
-    const double dp = 0.02, depth = 0.4, width = 0.6;
+// Pressures of a 2-D still tank (0.4 m deep, dp 0.02) after 5 s, read four ways.
+struct StillTankPressure {
+    double gauge, gaugeWant;  // Shepard gauges at 1.5 dp (MeasureTool's interpolation), against rho g (eta - z)
+    double gaugeOfExact;      // the same gauges applied to the exact hydrostatic field at the particles
+    double bed, bedWant;      // the column's least-squares profile (3 dp from bed and surface) at the bed, rho g d
+    double slope;             // dp/dz of that profile
+    double row, rowWant;      // the lowest fluid row's own pressure
+    double worstGauge;        // of the five gauges, the largest error against rho g (eta - z)
+};
+
+static StillTankPressure stillTank(const char* densityDT, const std::string& name) {
+    const double dp = 0.02, depth = 0.4, width = 0.6, g = 9.81;
     test::BoxCase c(dp, true);
     c.tankWalls({0, 0, 0}, {width, 0, 0.6}, 2);
     c.fluidBlock({dp, 0, dp}, {width - dp, 0, depth});
     commonParameters(c, "5", "1");
-    std::string dir = test::scratchDir("still_water").string();
+    c.parameter("DensityDT", densityDT);
+    std::string dir = test::scratchDir(name).string();
     std::string base = c.write(dir, "Tank");
     RunSummary s = runCase(base, dir + "/out");
-    ASSERT_FALSE(s.unstable) << s.stopReason;
+    EXPECT_FALSE(s.unstable) << s.stopReason;
     EXPECT_EQ(s.excluded, 0u);
     EXPECT_NEAR(s.simTime, 5.0, 1e-3);
 
@@ -71,49 +82,80 @@ TEST(SolverCases, StillWaterTank2DFiveSeconds) {
     last.readVel(vel);
     last.readRhop(rho);
     TaitEos eos = TaitEos::make(last.info().b, 1000, 7);
-    double vmax = 0, pSum = 0, zSum = 0;
-    int nBottom = 0;
+    // The bed (DBC) lies half a spacing below the lowest fluid row, the free surface half a spacing above the top.
+    const double bed = dp / 2, surface = depth + dp / 2;
+    auto exact = [&](double z) { return 1000 * g * (surface - z); };
+    double vmax = 0, pSum = 0, zSum = 0, Sz = 0, Szz = 0, Sp = 0, Szp = 0;
+    int nBottom = 0, nColumn = 0;
     for (size_t i = 0; i < n; ++i) {
         if (idp[i] < c.boundaryCount()) continue;
         vmax = std::max(vmax, std::sqrt(double(vel[3 * i]) * vel[3 * i] + double(vel[3 * i + 2]) * vel[3 * i + 2]));
-        // Lowest fluid row, away from the side walls.
-        if (pos[3 * i + 2] < 1.5 * dp && pos[3 * i] > 0.15 && pos[3 * i] < width - 0.15) {
-            pSum += eos.pressure(rho[i]);
-            zSum += pos[3 * i + 2];
-            ++nBottom;
-        }
+        const double x = pos[3 * i], z = pos[3 * i + 2], p = eos.pressure(rho[i]);
+        if (x < 0.15 || x > width - 0.15) continue;  // away from the side walls
+        if (z < 1.5 * dp) { pSum += p; zSum += z; ++nBottom; }
+        if (z > 3 * dp && z < depth - 3 * dp) { Sz += z; Szz += z * z; Sp += p; Szp += z * p; ++nColumn; }
     }
-    ASSERT_GT(nBottom, 5);
-    double surface = depth + dp / 2;  // the free surface lies half a spacing above the top row
-    // Bottom pressure as gauges read it (MeasureTool's Shepard interpolation over fluid particles) at 1.5 dp
-    // above the bed, at five points across the middle of the tank, as the lowest row was averaged over before.
-    const double h = last.info().h, z = 1.5 * dp, want = 1000 * 9.81 * (surface - z);
+    EXPECT_GT(nBottom, 5);
+    EXPECT_LT(vmax, 0.01 * std::sqrt(g * depth)) << "max speed " << vmax;
+    StillTankPressure r{};
+    r.slope = (nColumn * Szp - Sz * Sp) / (nColumn * Szz - Sz * Sz);
+    r.bed = (Sp - r.slope * Sz) / nColumn + r.slope * bed;
+    r.bedWant = 1000 * g * depth;
+    r.row = pSum / nBottom;
+    r.rowWant = exact(zSum / nBottom);
+    // Gauges at 1.5 dp above the bed, five points across the middle. Their kernel is cut by the bed, so even
+    // an exact field reads high in z there; gauging the exact field the same way separates that from the solver.
+    const double h = last.info().h, zg = 1.5 * dp;
     auto kernel = CubicSplineKernelT<double>::make(h, true);
-    double gaugeSum = 0, worstGauge = 0;
+    double gaugeSum = 0, exactSum = 0;
     for (double x : {0.2, 0.25, 0.3, 0.35, 0.4}) {
-        double sw = 0, swp = 0;
+        double sw = 0, swp = 0, swe = 0;
         for (size_t i = 0; i < n; ++i) {
             if (idp[i] < c.boundaryCount()) continue;
-            double dx = pos[3 * i] - x, dz = pos[3 * i + 2] - z, r = std::sqrt(dx * dx + dz * dz);
-            if (r >= 2 * h) continue;
-            double w = kernel.w(r) * last.info().massFluid / rho[i];
+            double dx = pos[3 * i] - x, dz = pos[3 * i + 2] - zg, d = std::sqrt(dx * dx + dz * dz);
+            if (d >= 2 * h) continue;
+            double w = kernel.w(d) * last.info().massFluid / rho[i];
             sw += w;
             swp += w * eos.pressure(rho[i]);
+            swe += w * exact(pos[3 * i + 2]);
         }
         gaugeSum += swp / sw;
-        worstGauge = std::max(worstGauge, std::fabs(swp / sw - want) / want);
+        exactSum += swe / sw;
+        r.worstGauge = std::max(r.worstGauge, std::fabs(swp / sw - exact(zg)) / exact(zg));
     }
-    const double gaugeMean = gaugeSum / 5;
-    const double rowMean = pSum / nBottom, rowWant = 1000 * 9.81 * (surface - zSum / nBottom);
-    std::printf("still tank at 5 s: gauges at 1.5 dp %.1f Pa against rho g (d - z) = %.1f (%+.2f%%, worst gauge %.2f%%); "
-                "the lowest fluid row's own pressure %.1f against %.1f (%+.2f%%)\n",
-                gaugeMean, want, 100 * (gaugeMean - want) / want, 100 * worstGauge, rowMean, rowWant,
-                100 * (rowMean - rowWant) / rowWant);
-    EXPECT_NEAR(gaugeMean, want, 0.02 * want);
-    // The rows touching the bed get no density diffusion (DualSPHysics's rule for the inner variants) and sit
-    // a few percent under the hydrostatic line (-3.2% measured for the lowest row's particles).
-    EXPECT_NEAR(rowMean, rowWant, 0.05 * rowWant);
-    EXPECT_LT(vmax, 0.01 * std::sqrt(9.81 * depth)) << "max speed " << vmax;
+    r.gauge = gaugeSum / 5;
+    r.gaugeOfExact = exactSum / 5;
+    r.gaugeWant = exact(zg);
+    auto pct = [](double a, double b) { return 100 * (a - b) / b; };
+    std::printf("still tank (DensityDT %s) at 5 s: bed pressure from the column's profile %.1f Pa against rho g d = %.1f "
+                "(%+.2f%%), dp/dz %.1f against rho g %.1f (%+.2f%%); gauges at 1.5 dp %.1f against rho g (d - z) = %.1f "
+                "(%+.2f%%, worst %.2f%%) and against the exact field gauged alike %.1f (%+.2f%%); the lowest row's own "
+                "pressure %.1f against %.1f (%+.2f%%)\n",
+                densityDT, r.bed, r.bedWant, pct(r.bed, r.bedWant), -r.slope, 1000 * g, pct(-r.slope, 1000 * g), r.gauge,
+                r.gaugeWant, pct(r.gauge, r.gaugeWant), 100 * r.worstGauge, r.gaugeOfExact, pct(r.gauge, r.gaugeOfExact),
+                r.row, r.rowWant, pct(r.row, r.rowWant));
+    return r;
+}
+
+TEST(SolverCases, StillWaterTank2DFiveSeconds) {
+    // Fourtakas diffusion as DualSPHysics runs it ("inner": no diffusion for fluid particles next to a wall).
+    StillTankPressure p = stillTank("2", "still_water");
+    EXPECT_NEAR(p.bed, p.bedWant, 0.02 * p.bedWant);                 // the bottom pressure of the column
+    EXPECT_NEAR(-p.slope, 1000 * 9.81, 0.01 * 1000 * 9.81);          // hydrostatic all the way up
+    EXPECT_NEAR(p.gauge, p.gaugeOfExact, 0.02 * p.gaugeOfExact);     // near the bed too, as a gauge reads it
+    // The rows touching the bed get no diffusion and sit a few percent under the hydrostatic line (-3.2%
+    // measured), which is why the gauges read 1.2% under the exact field.
+    EXPECT_NEAR(p.row, p.rowWant, 0.05 * p.rowWant);
+}
+
+TEST(SolverCases, StillWaterTank2DFullDiffusionKeepsTheWallRowsHydrostatic) {
+    // Fourtakas "full" (DensityDT 3) diffuses the wall rows too: the gauges and the lowest row themselves are
+    // then within 2% of rho g (d - z).
+    StillTankPressure p = stillTank("3", "still_water_full");
+    EXPECT_NEAR(p.bed, p.bedWant, 0.02 * p.bedWant);
+    EXPECT_NEAR(p.gauge, p.gaugeWant, 0.02 * p.gaugeWant);
+    EXPECT_LT(p.worstGauge, 0.02);
+    EXPECT_NEAR(p.row, p.rowWant, 0.02 * p.rowWant);
 }
 
 TEST(SolverCases, DamBreak2DAgainstKoshizukaOka) {
