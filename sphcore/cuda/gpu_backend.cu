@@ -113,11 +113,11 @@ using HitBuffer = uint32_t[kHitCapacity][kBlock];
 // cell rows as the CPU does. Each chunk of a row is first filtered into this thread's column of `hits`
 // and then evaluated, so the lanes of a warp run the pair physics together instead of one lane's hit
 // stalling the others' misses (about 1 candidate in 3 is a neighbour).
-template <class Pair>
+template <PeriodicCopies kCopies, class Pair>
 __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__ posRho, uint32_t a, float4 pa4,
                                  bool withBoundary, float support2, HitBuffer& hits, Pair&& pair) {
     const uint32_t nc = uint32_t(v.grid.cellCount()), t = threadIdx.x;
-    visitNeighbourRows(
+    visitNeighbourRows<kCopies>(
         v.grid, v.pos[a], withBoundary, [&](int c) { return v.start[c]; }, [&](int c) { return v.start[nc + c]; },
         [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
             const float ax = pa4.x - float(shift.x), ay = pa4.y - float(shift.y), az = pa4.z - float(shift.z);
@@ -151,7 +151,7 @@ struct SpsView {
 
 // One thread per particle gathers from its neighbours; with kSps the SPS stress divergence and strain rate
 // come from the same traversal.
-template <class In, bool kSps>
+template <class In, bool kSps, PeriodicCopies kCopies>
 __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const float4* __restrict__ posRho,
                                                    const float4* __restrict__ velPress, Vec3f* ace, float* arho,
                                                    float* stats, SpsView turbulence) {
@@ -167,7 +167,7 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
         SpsPairSums turb;
         if constexpr (kSps)
             if (aFluid) turb.taOverRho = scaled(turbulence.tau[a], 1.f / rhoA);
-        forEachNeighbour(v, posRho, a, pa4, aFluid, in.support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
+        forEachNeighbour<kCopies>(v, posRho, a, pa4, aFluid, in.support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
             const float4 vb = velPress[b];
             const Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
             const float rhoB = posRho[b].w;
@@ -208,7 +208,7 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
 
 // Each fluid particle's SPS stress from the velocities now: the extra traversal run at the start and after
 // each output (see ForceEvaluator::refreshTurbulence).
-template <class Kernel>
+template <class Kernel, PeriodicCopies kCopies>
 __global__ void __launch_bounds__(kBlock) spsStressKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v,
                                                           const float4* __restrict__ posRho,
                                                           const float4* __restrict__ velPress, SymTensor* tau) {
@@ -218,7 +218,7 @@ __global__ void __launch_bounds__(kBlock) spsStressKernel(Kernel k, float suppor
     if (a < v.nb) { tau[a] = SymTensor{}; return; }
     const float4 pa4 = posRho[a], va4 = velPress[a];
     StrainRate g;
-    forEachNeighbour(v, posRho, a, pa4, true, support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
+    forEachNeighbour<kCopies>(v, posRho, a, pa4, true, support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
         const float4 vb = velPress[b];
         g.add(Vec3f{vb.x - va4.x, vb.y - va4.y, vb.z - va4.z}, dr, k.fac(sqrtf(r2)),
               (bound ? v.massBound : v.massFluid) / posRho[b].w);
@@ -232,7 +232,7 @@ __global__ void gatherStress(const SymTensor* tauById, const uint32_t* idp, uint
     if (i < n) tau[i] = i < nb ? SymTensor{} : tauById[idp[i]];
 }
 
-template <class Kernel>
+template <class Kernel, PeriodicCopies kCopies>
 __global__ void shepardKernel(Kernel k, float support2, DeviceView v, float* rhoNew) {
     uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
     if (a < v.nb || a >= v.n) return;
@@ -240,7 +240,7 @@ __global__ void shepardKernel(Kernel k, float support2, DeviceView v, float* rho
     const uint32_t nc = uint32_t(v.grid.cellCount());
     ShepardSums sum;
     sum.add(v.massFluid, v.rho[a], k.w(0.f));
-    visitNeighbourRows(
+    visitNeighbourRows<kCopies>(
         v.grid, pa, true, [&](int c) { return v.start[c]; }, [&](int c) { return v.start[nc + c]; },
         [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
             for (uint32_t b = b0; b < b1; ++b) {
@@ -470,7 +470,10 @@ public:
 
     void shepard() override {
         sortByCell();
-        shepardKernel<<<blocks(n_), kBlock>>>(in_.kernel, in_.support2, view(), press_.p);
+        withPeriodicCopies([&](auto copies) {
+            shepardKernel<decltype(in_.kernel), decltype(copies)::value><<<blocks(n_), kBlock>>>(
+                in_.kernel, in_.support2, view(), press_.p);
+        });
         CK_LAUNCH("shepard");
         copyFluidDensity<<<blocks(n_), kBlock>>>(press_.p, rho_.p, nb_, n_);
         CK_LAUNCH("copyFluidDensity");
@@ -510,25 +513,35 @@ private:
                 c_.twoD, c_.data2dPosY, grid_};
     }
 
+    // Calls use(copies) with the periodic search the grid needs, as a compile-time constant.
+    template <class Use> void withPeriodicCopies(Use&& use) {
+        if (grid_.skewed) use(std::integral_constant<PeriodicCopies, PeriodicCopies::Skewed>{});
+        else use(std::integral_constant<PeriodicCopies, PeriodicCopies::Aligned>{});
+    }
+
     void launchInteract() {
-        if constexpr (std::is_same_v<typename In::ViscoType, LaminarViscosity>) {
-            if (sps_) {
-                if (freshStress_)
-                    spsStressKernel<<<blocks(n_), kBlock>>>(in_.kernel, in_.support2, *sps_, view(), posRho_.p,
-                                                            velPress_.p, tau_.p);
-                else
-                    gatherStress<<<blocks(n_), kBlock>>>(tauById_.p, idp_.p, nb_, n_, tau_.p);
-                CK_LAUNCH(freshStress_ ? "spsStress" : "gatherStress");
-                freshStress_ = false;
-                interact<In, true><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p,
-                                                           stats_.p, SpsView{*sps_, tau_.p, tauById_.p, idp_.p});
-                CK_LAUNCH("interact");
-                return;
+        withPeriodicCopies([&](auto copies) {
+            constexpr PeriodicCopies kCopies = decltype(copies)::value;
+            if constexpr (std::is_same_v<typename In::ViscoType, LaminarViscosity>) {
+                if (sps_) {
+                    if (freshStress_)
+                        spsStressKernel<decltype(in_.kernel), kCopies><<<blocks(n_), kBlock>>>(
+                            in_.kernel, in_.support2, *sps_, view(), posRho_.p, velPress_.p, tau_.p);
+                    else
+                        gatherStress<<<blocks(n_), kBlock>>>(tauById_.p, idp_.p, nb_, n_, tau_.p);
+                    CK_LAUNCH(freshStress_ ? "spsStress" : "gatherStress");
+                    freshStress_ = false;
+                    interact<In, true, kCopies><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p,
+                                                                        arho_.p, stats_.p,
+                                                                        SpsView{*sps_, tau_.p, tauById_.p, idp_.p});
+                    CK_LAUNCH("interact");
+                    return;
+                }
             }
-        }
-        interact<In, false><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p, stats_.p,
-                                                    SpsView{});
-        CK_LAUNCH("interact");
+            interact<In, false, kCopies><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p,
+                                                                 stats_.p, SpsView{});
+            CK_LAUNCH("interact");
+        });
     }
 
     // Radix sort of (cell key, index), then every array gathered into the sorted order.

@@ -69,34 +69,42 @@ COAST_HD void visitRowsAround(const CellGrid& g, const Vec3d& p, const Vec3d& ba
     }
 }
 
+// Which periodic search a traversal is compiled for: Aligned (no increments: whole-period wraps of the cell
+// rows), Skewed (a search per shifted copy of the domain) or Either (chosen per call from the grid; the host
+// loops). The GPU kernels are compiled for one of the first two, so the common case carries no copy loop.
+enum class PeriodicCopies { Aligned, Skewed, Either };
+
 // Visits the particles of the cells around position p that the kernel support can reach, as
 // contiguous ranges: visit(begin, end, isBoundaryRange, shift), where a neighbour's image is at its
 // position + shift (non-zero only across a periodic side). Cells (2 reach + 1 per axis) farther than the
 // support from p are skipped, and so are whole rows. `boundStart`/`fluidStart` give each cell's first
 // particle, cell c holding [start(c), start(c+1)); consecutive cells of a row are consecutive in memory.
 // Both backends and every pass (forces, SPS, Shepard) traverse neighbours through this one function.
-template <class BoundStart, class FluidStart, class Visit>
+template <PeriodicCopies kCopies = PeriodicCopies::Either, class BoundStart, class FluidStart, class Visit>
 COAST_HD void visitNeighbourRows(const CellGrid& g, const Vec3d& p, bool withBoundary, BoundStart boundStart,
                                  FluidStart fluidStart, Visit&& visit) {
-    if (!g.skewed) {
+    if constexpr (kCopies == PeriodicCopies::Either) {
+        if (g.skewed) visitNeighbourRows<PeriodicCopies::Skewed>(g, p, withBoundary, boundStart, fluidStart, visit);
+        else visitNeighbourRows<PeriodicCopies::Aligned>(g, p, withBoundary, boundStart, fluidStart, visit);
+    } else if constexpr (kCopies == PeriodicCopies::Aligned) {
         visitRowsAround(g, p, Vec3d{0, 0, 0}, true, withBoundary, boundStart, fluidStart, visit);
-        return;
+    } else {
+        // Periodic copies shifted by increments do not line up with the cells: search each copy T of the
+        // domain around p - T (the neighbours whose image b + T is near p), skipping copies out of reach.
+        const double reach2 = g.support * g.support;
+        const Vec3d hi{g.min.x + g.nx * g.side.x, g.min.y + g.ny * g.side.y, g.min.z + g.nz * g.side.z};
+        for (int ix = g.perX ? -1 : 0; ix <= (g.perX ? 1 : 0); ++ix)
+            for (int iy = g.perY ? -1 : 0; iy <= (g.perY ? 1 : 0); ++iy)
+                for (int iz = g.perZ ? -1 : 0; iz <= (g.perZ ? 1 : 0); ++iz) {
+                    const Vec3d t = double(ix) * g.tx + double(iy) * g.ty + double(iz) * g.tz;
+                    const Vec3d q = p - t;
+                    auto out = [](double v, double lo, double up) { return v < lo ? lo - v : (v > up ? v - up : 0.0); };
+                    const double ex = out(q.x, g.min.x, hi.x), ey = g.twoD ? 0.0 : out(q.y, g.min.y, hi.y),
+                                 ez = out(q.z, g.min.z, hi.z);
+                    if (ex * ex + ey * ey + ez * ez >= reach2) continue;
+                    visitRowsAround(g, q, t, false, withBoundary, boundStart, fluidStart, visit);
+                }
     }
-    // Periodic copies shifted by increments do not line up with the cells: search each copy T of the
-    // domain around p - T (the neighbours whose image b + T is near p), skipping copies out of reach.
-    const double reach2 = g.support * g.support;
-    const Vec3d hi{g.min.x + g.nx * g.side.x, g.min.y + g.ny * g.side.y, g.min.z + g.nz * g.side.z};
-    for (int ix = g.perX ? -1 : 0; ix <= (g.perX ? 1 : 0); ++ix)
-        for (int iy = g.perY ? -1 : 0; iy <= (g.perY ? 1 : 0); ++iy)
-            for (int iz = g.perZ ? -1 : 0; iz <= (g.perZ ? 1 : 0); ++iz) {
-                const Vec3d t = double(ix) * g.tx + double(iy) * g.ty + double(iz) * g.tz;
-                const Vec3d q = p - t;
-                auto out = [](double v, double lo, double up) { return v < lo ? lo - v : (v > up ? v - up : 0.0); };
-                const double ex = out(q.x, g.min.x, hi.x), ey = g.twoD ? 0.0 : out(q.y, g.min.y, hi.y),
-                             ez = out(q.z, g.min.z, hi.z);
-                if (ex * ex + ey * ey + ez * ez >= reach2) continue;
-                visitRowsAround(g, q, t, false, withBoundary, boundStart, fluidStart, visit);
-            }
 }
 
 }  // namespace coast::sph
