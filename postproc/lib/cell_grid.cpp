@@ -2,19 +2,26 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "coast/error.h"
 #include "large_buffer.h"
 
 namespace coast::post {
 
-void CellGrid::build(const std::vector<double>& pos, const std::vector<uint32_t>& members, double cellSize) {
+void CellGrid::build(const std::vector<double>& pos, const std::vector<uint32_t>& members, double cellSize,
+                     const std::vector<QueryBox>* reach) {
     if (!(cellSize > 0)) throw UsageError("cell size must be positive");
     pos_ = &pos;
     size_ = cellSize;
     members_ = members.size();
-    resizeLarge(sorted_, members.size());
-    if (members.empty()) return;
+    binnedAll_ = reach == nullptr;
+    if (members.empty()) {
+        sorted_.clear();
+        return;
+    }
+    // The bounds of every member (not only of the binned ones): they fix the cells, so a reach never
+    // changes which cell a particle is in, nor the order of a query's sums.
     std::array<double, 3> lo, hi;
     lo.fill(std::numeric_limits<double>::max());
     hi.fill(std::numeric_limits<double>::lowest());
@@ -45,8 +52,9 @@ void CellGrid::build(const std::vector<double>& pos, const std::vector<uint32_t>
     }
     if (cells > int64_t(1) << 31)
         throw FormatError("", "cell grid", "particles spread over too many cells (a particle far outside the domain?)");
-    // The cell of every member once (in parallel: three divisions each), then a counting sort by cell
-    // (count, prefix sum, fill), which keeps the members' order within a cell.
+    if (!binnedAll_) markReach(*reach);
+    // The cell of every member (in parallel: three divisions each), then those binned counted by cell
+    // and placed by a counting sort, which keeps the members' order within a cell.
     resizeLarge(cellOfMember_, members.size());
     uint32_t* cellOf = cellOfMember_.data();
     const double size = size_;
@@ -59,10 +67,42 @@ void CellGrid::build(const std::vector<double>& pos, const std::vector<uint32_t>
         cellOf[m] = static_cast<uint32_t>((c[2] * dims[1] + c[1]) * dims[0] + c[0]);
     }
     begin_.assign(static_cast<size_t>(cells) + 1, 0);
-    for (long m = 0; m < nm; ++m) ++begin_[cellOf[m] + 1];
+    const uint8_t* reached = binnedAll_ ? nullptr : reached_.data();
+    for (long m = 0; m < nm; ++m)
+        if (!reached || reached[cellOf[m]]) ++begin_[cellOf[m] + 1];
     for (size_t c = 1; c < begin_.size(); ++c) begin_[c] += begin_[c - 1];
     fill_.assign(begin_.begin(), begin_.end() - 1);
-    for (long m = 0; m < nm; ++m) sorted_[fill_[cellOf[m]]++] = mem[m];
+    reserveLarge(sorted_, members.size());  // room for every member: a part binning more reallocates nothing
+    sorted_.resize(begin_.back());
+    for (long m = 0; m < nm; ++m)
+        if (!reached || reached[cellOf[m]]) sorted_[fill_[cellOf[m]]++] = mem[m];
+}
+
+void CellGrid::markReach(const std::vector<QueryBox>& reach) {
+    // A query at p visits the cells floor((p - origin) / size) ± 1 on each axis; floor is monotone, so
+    // the cells of a box's corners, grown by one, hold every cell any query inside it visits.
+    reached_.assign(static_cast<size_t>(dims_[0] * dims_[1] * dims_[2]), 0);
+    for (const QueryBox& b : reach) {
+        int64_t c0[3], c1[3];
+        bool outside = false;
+        for (int k = 0; k < 3; ++k) {
+            const double a = std::floor((b.lo[k] - origin_[k]) / size_) - 1, e = std::floor((b.hi[k] - origin_[k]) / size_) + 1;
+            if (!(e >= 0 && a < double(dims_[k]))) outside = true;  // also NaN: nothing of the grid reached
+            if (outside) break;
+            c0[k] = static_cast<int64_t>(std::max(a, 0.0));
+            c1[k] = static_cast<int64_t>(std::min(e, double(dims_[k] - 1)));
+        }
+        if (outside) continue;
+        for (int64_t z = c0[2]; z <= c1[2]; ++z)
+            for (int64_t y = c0[1]; y <= c1[1]; ++y) {
+                uint8_t* row = &reached_[size_t((z * dims_[1] + y) * dims_[0])];
+                std::fill(row + c0[0], row + c1[0] + 1, uint8_t(1));
+            }
+    }
+}
+
+void CellGrid::throwOutsideReach() {
+    throw std::logic_error("CellGrid: a query outside the reach the grid was built for");
 }
 
 }  // namespace coast::post

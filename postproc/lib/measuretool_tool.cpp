@@ -136,6 +136,7 @@ int run(const ToolOptions& opt) {
     Progress progress("measuretool", parts.size(), opt.has("quiet"));
     std::vector<uint32_t> members;
     std::vector<float> mass;
+    std::vector<QueryBox> reach;
     std::vector<PointValues> values(points.size());
     for (size_t ip = 0; ip < parts.size(); ++ip) {
         const PartSnapshot& snap = ip == 0 ? first : reader.next();
@@ -153,7 +154,10 @@ int run(const ToolOptions& opt) {
         BlockLookup lookup(blocks);
         for (uint32_t i : members)
             mass[i] = static_cast<float>(isBoundary(lookup.typeOf(snap.idp[i])) ? snap.info.massBound : snap.info.massFluid);
-        interp.setParticles(snap, members, mass);
+        reach.clear();  // the points and, for the elevation's bisection, each column's whole height
+        for (const auto& p : points) reach.push_back({p, p});
+        for (const auto& c : columns) reach.push_back({{c.x, c.y, c.z.front()}, {c.x, c.y, c.z.back()}});
+        interp.setParticles(snap, members, mass, &reach);  // bins only the particles near them
         const long np = static_cast<long>(points.size());
 #pragma omp parallel for schedule(dynamic, 64)
         for (long i = 0; i < np; ++i) values[i] = interp.values(points[i]);

@@ -9,15 +9,20 @@
 namespace coast::post {
 
 void PointInterpolator::setParticles(const PartSnapshot& snap, const std::vector<uint32_t>& members,
-                                     const std::vector<float>& mass) {
+                                     const std::vector<float>& mass, const std::vector<QueryBox>* reach) {
     snap_ = &snap;
     mass_ = &mass;
     const EquationOfState eos = EquationOfState::of(snap.info);
-    if (set_.pressure) {
+    grid_.build(snap.pos, members, kernel_.support(), reach);
+    if (set_.pressure) {  // of the binned particles only: no query reads another's
         resizeLarge(press_, snap.size());
-        for (uint32_t i : members) press_[i] = eos.pressure(snap.rhop[i]);
+        const long nb = static_cast<long>(grid_.binned());
+#pragma omp parallel for schedule(static)
+        for (long s = 0; s < nb; ++s) {
+            const uint32_t i = grid_.particleAt(static_cast<uint32_t>(s));
+            press_[i] = eos.pressure(snap.rhop[i]);
+        }
     }
-    grid_.build(snap.pos, members, kernel_.support());
 }
 
 KernelSums PointInterpolator::sums(const std::array<double, 3>& p) const {

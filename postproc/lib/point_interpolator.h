@@ -47,8 +47,11 @@ class PointInterpolator {
 public:
     PointInterpolator(SphKernel kernel, InterpolationSettings s) : kernel_(kernel), set_(s) {}
     // Uses the snapshot's particles listed in `members`; mass per particle from their type. Called once per
-    // part on the same interpolator, it reuses its buffers (no allocation after the first part).
-    void setParticles(const PartSnapshot& snap, const std::vector<uint32_t>& members, const std::vector<float>& mass);
+    // part on the same interpolator, it reuses its buffers (no allocation after the first part). With
+    // `reach`, every later query must lie in one of its boxes (see CellGrid::build): the same values, and
+    // only the particles near those boxes are binned.
+    void setParticles(const PartSnapshot& snap, const std::vector<uint32_t>& members, const std::vector<float>& mass,
+                      const std::vector<QueryBox>* reach = nullptr);
 
     KernelSums sums(const std::array<double, 3>& p) const;
     PointValues values(const std::array<double, 3>& p) const;

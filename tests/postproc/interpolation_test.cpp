@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 #include "cell_grid.h"
 #include "point_interpolator.h"
@@ -73,6 +74,41 @@ TEST(CellGrid, FindsExactlyThePairsWithinTheRadius) {
         std::sort(found.begin(), found.end());
         ASSERT_EQ(found, truth);
     }
+}
+
+TEST(CellGrid, AReachBinsFewerParticlesAndFindsTheSameInTheSameOrder) {
+    std::mt19937 g(11);
+    std::uniform_real_distribution<double> u(-1, 2);
+    std::vector<double> pos;
+    for (int i = 0; i < 6000; ++i) pos.insert(pos.end(), {u(g), u(g), u(g) * 0.3});
+    std::vector<uint32_t> members;
+    for (uint32_t i = 0; i < 6000; i += 3) members.push_back(i);
+    const double r = 0.13;
+    std::vector<std::array<double, 3>> queries;
+    for (int t = 0; t < 40; ++t) queries.push_back({u(g), u(g), u(g) * 0.3});
+    std::vector<QueryBox> reach;
+    for (const auto& q : queries) reach.push_back({q, q});
+    reach.push_back({{0.2, 0.4, -0.1}, {0.2, 0.4, 0.5}});  // a column, as the elevation's bisection queries
+    for (int t = 0; t <= 20; ++t) queries.push_back({0.2, 0.4, -0.1 + 0.03 * t});
+    CellGrid all, near;
+    all.build(pos, members, r);
+    near.build(pos, members, r, &reach);
+    EXPECT_LT(near.binned(), all.binned());
+    for (const auto& q : queries) {
+        std::vector<std::pair<uint32_t, double>> a, b;  // same particles, same order, same distances
+        all.forEachNear(q, r, [&](uint32_t i, double d) { a.emplace_back(i, d); });
+        near.forEachNear(q, r, [&](uint32_t i, double d) { b.emplace_back(i, d); });
+        ASSERT_EQ(a, b);
+    }
+    bool threw = false;  // a query the reach did not announce is refused, never silently short of particles
+    for (int t = 0; t < 200 && !threw; ++t) {
+        try {
+            near.forEachNear({u(g), u(g), u(g) * 0.3}, r, [](uint32_t, double) {});
+        } catch (const std::logic_error&) {
+            threw = true;
+        }
+    }
+    EXPECT_TRUE(threw);
 }
 
 TEST(PointInterpolator, LinearFieldIsExactInsideTheFluid) {
