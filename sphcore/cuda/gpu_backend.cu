@@ -175,9 +175,11 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
                 in.boundaryFrom(dr, r2, dv, v.massFluid, sum);
                 return;
             }
-            const float massB = bound ? v.massBound : v.massFluid;
-            const PairFactors f = in.fluidFrom(dr, r2, dv, rhoA, pA, rhoB, vb.w, massB, bound, sum);
-            if constexpr (kSps) turb.add(turbulence.sps, turbulence.tau[b], dv, dr, f.fac, f.invRhoB, massB);
+            // Constant bIsBoundary per call, so each copy of the pair physics is specialised for its side.
+            const PairFactors f = bound ? in.fluidFrom(dr, r2, dv, rhoA, pA, rhoB, vb.w, v.massBound, true, sum)
+                                        : in.fluidFrom(dr, r2, dv, rhoA, pA, rhoB, vb.w, v.massFluid, false, sum);
+            if constexpr (kSps)
+                turb.add(turbulence.sps, turbulence.tau[b], dv, dr, f.fac, f.invRhoB, bound ? v.massBound : v.massFluid);
         });
         if (aFluid) {
             myAce = sqrtf(norm2(sum.ace));

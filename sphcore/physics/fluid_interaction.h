@@ -35,8 +35,8 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
         const float invR = reciprocalSqrt(r2), r = r2 * invR;
         const float invRhoB = 1.f / rhoB, invR2eta = 1.f / (r2 + eta2);
         float w = 0.f, fac;
-        if constexpr (Kernel::kTensileCorrection) kernel.wAndFac(r, invR, w, fac);
-        else fac = kernel.fac(r, invR);
+        if constexpr (Kernel::kTensileCorrection) kernel.wAndFacInside(r, invR, w, fac);
+        else fac = kernel.facInside(r, invR);
         float prs = (pA + pB) / rhoA * invRhoB;
         if constexpr (Kernel::kTensileCorrection) prs += tensile(w, rhoA, pA, invRhoB, pB);
         s.ace += (-massB * prs * fac) * dr;
@@ -65,7 +65,7 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
     // Dynamic boundary particle a (Crespo et al. 2007) gathers continuity from fluid neighbour b.
     COAST_HD void boundaryFrom(Vec3f dr, float r2, Vec3f dv, float massB, InteractionSums& s) const {
         const float invR = reciprocalSqrt(r2), r = r2 * invR;
-        float fac = kernel.fac(r, invR);
+        float fac = kernel.facInside(r, invR);
         float dvdr = dot(dv, dr);
         s.arho += massB * dvdr * fac;
         float vdt = h * dvdr / (r2 + eta2);

@@ -19,24 +19,33 @@ template <class Real> struct WendlandKernelT {
         k.invWdp = Real(1) / k.w(Real(2.0 * h / 3.0));
         return k;
     }
-    COAST_HD Real w(Real r) const {
-        Real q = r * invH;
-        if (q >= Real(2)) return Real(0);
+    // The kernel and its (1/r) dW/dr for q = r/h in [0, 2]; every form below is built from these.
+    COAST_HD Real wOf(Real q) const {
         Real t = Real(1) - Real(0.5) * q;
         Real t2 = t * t;
         return alpha * t2 * t2 * (Real(2) * q + Real(1));
     }
-    // (1/r) dW/dr, so that grad W = fac * r_ab; Wendland's needs no 1/r (the pair loop's form takes it anyway).
-    COAST_HD Real fac(Real r, Real /*invR*/) const {
-        Real q = r * invH;
-        if (q >= Real(2)) return Real(0);
+    COAST_HD Real facOf(Real q) const {
         Real t = Real(1) - Real(0.5) * q;
         return facCoef * t * t * t;
     }
+
+    COAST_HD Real w(Real r) const {
+        Real q = r * invH;
+        return q >= Real(2) ? Real(0) : wOf(q);
+    }
+    // (1/r) dW/dr, so that grad W = fac * r_ab; Wendland's needs no 1/r (the pair loop's form takes it anyway).
+    COAST_HD Real fac(Real r, Real /*invR*/) const {
+        Real q = r * invH;
+        return q >= Real(2) ? Real(0) : facOf(q);
+    }
     COAST_HD Real fac(Real r) const { return fac(r, Real(0)); }
-    COAST_HD void wAndFac(Real r, Real invR, Real& w, Real& f) const {
-        f = fac(r, invR);
-        w = this->w(r);
+    // For r inside the support (the pair loop has r < 2h): no support test.
+    COAST_HD Real facInside(Real r, Real /*invR*/) const { return facOf(r * invH); }
+    COAST_HD void wAndFacInside(Real r, Real /*invR*/, Real& w, Real& f) const {
+        Real q = r * invH;
+        w = wOf(q);
+        f = facOf(q);
     }
     static constexpr bool kTensileCorrection = false;
 };

@@ -62,14 +62,18 @@ ForceStats computeForcesCpu(const In& in, const TaitEos& eos, const ParticleStat
             };
             if (!aFluid)
                 loop([&](uint32_t b, Vec3f dr, float r2) { in.boundaryFrom(dr, r2, va - s.vel[b], massFluid, sum); });
-            else {
-                const float massB = bound ? massBound : massFluid;
+            else if (bound)
                 loop([&](uint32_t b, Vec3f dr, float r2) {
                     const Vec3f dv = va - s.vel[b];
-                    const PairFactors f = in.fluidFrom(dr, r2, dv, rhoA, pA, s.rho[b], press[b], massB, bound, sum);
-                    if constexpr (kSps) turb.add(turbulence->sps, turbulence->tau[b], dv, dr, f.fac, f.invRhoB, massB);
+                    const PairFactors f = in.fluidFrom(dr, r2, dv, rhoA, pA, s.rho[b], press[b], massBound, true, sum);
+                    if constexpr (kSps) turb.add(turbulence->sps, turbulence->tau[b], dv, dr, f.fac, f.invRhoB, massBound);
                 });
-            }
+            else
+                loop([&](uint32_t b, Vec3f dr, float r2) {
+                    const Vec3f dv = va - s.vel[b];
+                    const PairFactors f = in.fluidFrom(dr, r2, dv, rhoA, pA, s.rho[b], press[b], massFluid, false, sum);
+                    if constexpr (kSps) turb.add(turbulence->sps, turbulence->tau[b], dv, dr, f.fac, f.invRhoB, massFluid);
+                });
         });
         out.ace[a] = aFluid ? sum.ace : Vec3f{0.f, 0.f, 0.f};
         if constexpr (kSps) {

@@ -95,15 +95,18 @@ TEST(Kernels, ConstantsOfTheFormatsSpec) {
 }
 
 TEST(Kernels, PairFormFromReciprocalRadiusEqualsTheSeparateFunctions) {
-    // The pair loop evaluates W and (1/r) dW/dr together from r and 1/r; both must be the plain functions.
+    // The pair loop evaluates W and (1/r) dW/dr together from r and 1/r, without the support test (r < 2h
+    // there); both must be the plain functions, on both spline pieces.
     for (double h : {0.0147, 0.1732}) {
         auto c = CubicSplineKernel::make(h, false);
         auto w = WendlandKernel::make(h, false);
         for (int k = 1; k < 400; ++k) {
             float r = float(2 * h * k / 400.0), inv = 1.f / r;
             float wc, fc, ww, fw;
-            c.wAndFac(r, inv, wc, fc);
-            w.wAndFac(r, inv, ww, fw);
+            c.wAndFacInside(r, inv, wc, fc);
+            w.wAndFacInside(r, inv, ww, fw);
+            EXPECT_EQ(c.facInside(r, inv), fc);
+            EXPECT_EQ(w.facInside(r, inv), fw);
             EXPECT_NEAR(wc, c.w(r), 2e-6f * std::fabs(c.w(0)));
             EXPECT_NEAR(fc, c.fac(r), 2e-5f * std::fabs(c.fac(float(h))));
             EXPECT_NEAR(ww, w.w(r), 2e-6f * std::fabs(w.w(0)));
