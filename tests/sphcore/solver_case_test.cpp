@@ -44,6 +44,16 @@ void commonParameters(test::BoxCase& c, const char* tmax, const char* tout) {
     c.parameter("TimeOut", tout);
 }
 
+// A 0.3 m x 0.4 m water column in a 1 m tank, 2-D, dp 0.02: small enough for every-run tests.
+test::BoxCase smallDamBreak(const char* tmax, const char* tout) {
+    const double dp = 0.02;
+    test::BoxCase c(dp, true);
+    c.tankWalls({0, 0, 0}, {1.0, 0, 0.6}, 2);
+    c.fluidBlock({dp, 0, dp}, {0.3, 0, 0.4});
+    commonParameters(c, tmax, tout);
+    return c;
+}
+
 }  // namespace
 
 // Pressures of a 2-D still tank (0.4 m deep, dp 0.02) after 5 s, read four ways.
@@ -320,22 +330,14 @@ static void expectRestartIdentical(test::BoxCase& c, const std::string& name) {
 }
 
 TEST(SolverCases, RestartGivesTheSameResult) {
-    const double dp = 0.02;
-    test::BoxCase c(dp, true);
-    c.tankWalls({0, 0, 0}, {1.0, 0, 0.6}, 2);
-    c.fluidBlock({dp, 0, dp}, {0.3, 0, 0.4});
-    commonParameters(c, "0.2", "0.1");
+    test::BoxCase c = smallDamBreak("0.2", "0.1");
     expectRestartIdentical(c, "restart");
 }
 
 TEST(SolverCases, RestartGivesTheSameResultWithLaminarSps) {
     // The SPS stresses carry over from one force evaluation to the next; the run forms them afresh after
     // each output, as a restart from that output does, so the two stay identical.
-    const double dp = 0.02;
-    test::BoxCase c(dp, true);
-    c.tankWalls({0, 0, 0}, {1.0, 0, 0.6}, 2);
-    c.fluidBlock({dp, 0, dp}, {0.3, 0, 0.4});
-    commonParameters(c, "0.2", "0.1");
+    test::BoxCase c = smallDamBreak("0.2", "0.1");
     for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "2"}, {"Visco", "1e-6"}})
         c.parameter(k, v);
     expectRestartIdentical(c, "restart_sps");
@@ -425,11 +427,7 @@ TEST(SolverCases, CsvOutputMatchesThePartFile) {
 TEST(SolverCases, UnstableRunStopsWithAReport) {
     // A fixed time step far above the CFL limit blows the dam break up: the run must stop and say when,
     // where and which particles, and keep the parts written before.
-    const double dp = 0.02;
-    test::BoxCase c(dp, true);
-    c.tankWalls({0, 0, 0}, {1.0, 0, 0.6}, 2);
-    c.fluidBlock({dp, 0, dp}, {0.3, 0, 0.4});
-    commonParameters(c, "1", "0.02");
+    test::BoxCase c = smallDamBreak("1", "0.02");
     c.parameter("DtFixed", "0.004");
     c.parameter("MinFluidStop", "0.9");
     std::string dir = test::scratchDir("unstable").string();
