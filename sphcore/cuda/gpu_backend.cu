@@ -368,7 +368,9 @@ public:
         size_t cap = s.idp.capacity();
         cap_ = cap;
         idp_.alloc(cap); idpAlt_.alloc(cap);
-        pos_.alloc(cap); posAlt_.alloc(cap); posPre_.alloc(cap); posPreAlt_.alloc(cap);
+        pos_.alloc(cap); posAlt_.alloc(cap);
+        symplectic_ = c.step == StepKind::Symplectic;
+        if (symplectic_) { posPre_.alloc(cap); posPreAlt_.alloc(cap); }  // Verlet never reads step-start positions
         vel_.alloc(cap); velAlt_.alloc(cap); velPre_.alloc(cap); velPreAlt_.alloc(cap);
         rho_.alloc(cap); rhoAlt_.alloc(cap); rhoPre_.alloc(cap); rhoPreAlt_.alloc(cap);
         ace_.alloc(cap); arho_.alloc(cap); press_.alloc(cap);
@@ -397,10 +399,11 @@ public:
     const char* name() const override { return name_.c_str(); }
 
     size_t bytesPerParticle() const override {
-        return 2 * (sizeof(uint32_t) + 2 * sizeof(Vec3d) + 2 * sizeof(Vec3f) + 2 * sizeof(float))  // state + sort copies
-               + sizeof(Vec3f) + 2 * sizeof(float) + 4 * sizeof(uint32_t)                       // forces, sort keys
-               + 2 * sizeof(float4)                                                           // packed for the loop
-               + (sps_ ? 2 * sizeof(SymTensor) : 0);                                          // SPS stresses
+        const size_t state = sizeof(uint32_t) + (symplectic_ ? 2 : 1) * sizeof(Vec3d) + 2 * sizeof(Vec3f) + 2 * sizeof(float);
+        return 2 * state                                                      // state + sort copies
+               + sizeof(Vec3f) + 2 * sizeof(float) + 4 * sizeof(uint32_t)   // forces, sort keys
+               + 2 * sizeof(float4)                                         // packed for the loop
+               + (sps_ ? 2 * sizeof(SymTensor) : 0);                        // SPS stresses
     }
 
     void fromHost() override {
@@ -408,7 +411,7 @@ public:
         nb_ = uint32_t(s_.nBound);
         CK(cudaMemcpy(idp_.p, s_.idp.data(), sizeof(uint32_t) * n_, cudaMemcpyHostToDevice));
         CK(cudaMemcpy(pos_.p, s_.pos.data(), sizeof(Vec3d) * n_, cudaMemcpyHostToDevice));
-        CK(cudaMemcpy(posPre_.p, s_.posPre.data(), sizeof(Vec3d) * n_, cudaMemcpyHostToDevice));
+        if (symplectic_) CK(cudaMemcpy(posPre_.p, s_.posPre.data(), sizeof(Vec3d) * n_, cudaMemcpyHostToDevice));
         CK(cudaMemcpy(vel_.p, s_.vel.data(), sizeof(Vec3f) * n_, cudaMemcpyHostToDevice));
         CK(cudaMemcpy(velPre_.p, s_.velPre.data(), sizeof(Vec3f) * n_, cudaMemcpyHostToDevice));
         CK(cudaMemcpy(rho_.p, s_.rho.data(), sizeof(float) * n_, cudaMemcpyHostToDevice));
@@ -417,7 +420,7 @@ public:
 
     void toHost() override {
         toHostForOutput();
-        CK(cudaMemcpy(s_.posPre.data(), posPre_.p, sizeof(Vec3d) * n_, cudaMemcpyDeviceToHost));
+        if (symplectic_) CK(cudaMemcpy(s_.posPre.data(), posPre_.p, sizeof(Vec3d) * n_, cudaMemcpyDeviceToHost));
         CK(cudaMemcpy(s_.velPre.data(), velPre_.p, sizeof(Vec3f) * n_, cudaMemcpyDeviceToHost));
         CK(cudaMemcpy(s_.rhoPre.data(), rhoPre_.p, sizeof(float) * n_, cudaMemcpyDeviceToHost));
     }
@@ -558,7 +561,7 @@ private:
         const uint32_t* ix = indexAlt_.p;
         gather<<<blocks(n_), kBlock>>>(idp_.p, idpAlt_.p, ix, n_);
         gather<<<blocks(n_), kBlock>>>(pos_.p, posAlt_.p, ix, n_);
-        gather<<<blocks(n_), kBlock>>>(posPre_.p, posPreAlt_.p, ix, n_);
+        if (symplectic_) gather<<<blocks(n_), kBlock>>>(posPre_.p, posPreAlt_.p, ix, n_);
         gather<<<blocks(n_), kBlock>>>(vel_.p, velAlt_.p, ix, n_);
         gather<<<blocks(n_), kBlock>>>(velPre_.p, velPreAlt_.p, ix, n_);
         gather<<<blocks(n_), kBlock>>>(rho_.p, rhoAlt_.p, ix, n_);
@@ -583,7 +586,8 @@ private:
     uint32_t n_ = 0, nb_ = 0, nkeys_ = 0;
     int sortBits_ = 1;
     DeviceBuffer<uint32_t> idp_, idpAlt_, key_, keyAlt_, index_, indexAlt_, start_, count_;
-    DeviceBuffer<Vec3d> pos_, posAlt_, posPre_, posPreAlt_;
+    DeviceBuffer<Vec3d> pos_, posAlt_, posPre_, posPreAlt_;  // posPre only for Symplectic
+    bool symplectic_ = false;
     DeviceBuffer<Vec3f> vel_, velAlt_, velPre_, velPreAlt_, ace_;
     DeviceBuffer<float> rho_, rhoAlt_, rhoPre_, rhoPreAlt_, arho_, press_, stats_;
     DeviceBuffer<uint8_t> sortTemp_;
