@@ -27,8 +27,10 @@ public:
             tauById_.assign(size_t(maxId) + 1, SymTensor{});
         }
         if (fresh_) freshStress(s, cells);
-        else
-            for (size_t a = 0; a < s.n; ++a) tau_[a] = a < s.nBound ? SymTensor{} : tauById_[s.idp[a]];
+        else {
+            #pragma omp parallel for schedule(static)
+            for (long long a = 0; a < (long long)s.n; ++a) tau_[a] = size_t(a) < s.nBound ? SymTensor{} : tauById_[s.idp[a]];
+        }
         fresh_ = false;
         const SpsArrays turbulence{*sps_, tau_.data(), tauById_.data()};
         return computeForcesCpu<In, true>(in_, eos_, s, cells, mb_, mf_, press_, out, &turbulence);

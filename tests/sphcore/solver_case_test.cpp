@@ -54,6 +54,17 @@ test::BoxCase smallDamBreak(const char* tmax, const char* tout) {
     return c;
 }
 
+// Runs the case in dir and expects it stable, with no particle excluded or lost by Part lastPart; that Part.
+PartDataFile runKeepingEveryParticle(test::BoxCase& c, const std::string& dir, uint32_t lastPart) {
+    RunSummary s = runCase(c.write(dir, "Case"), dir + "/out");
+    EXPECT_FALSE(s.unstable) << s.stopReason;
+    EXPECT_EQ(s.excluded, 0u);
+    PartDataFile first = PartDataFile::open(dir + "/out/data/" + partFileName(0));
+    PartDataFile last = PartDataFile::open(dir + "/out/data/" + partFileName(lastPart));
+    EXPECT_EQ(last.count(), first.count());
+    return last;
+}
+
 }  // namespace
 
 // Pressures of a 2-D still tank (0.4 m deep, dp 0.02) after 5 s, read four ways.
@@ -243,14 +254,8 @@ TEST(SolverCases, PeriodicChannelKeepsParticlesAndMass) {
     for (auto [k, v] : {std::pair{"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.05"}, {"DensityDT", "1"},
                         {"XPeriodicIncY", "0"}, {"SavePosDouble", "1"}, {"TimeMax", "1.5"}, {"TimeOut", "0.5"}})
         c.parameter(k, v);
-    std::string dir = test::scratchDir("periodic").string();
-    std::string base = c.write(dir, "Channel");
-    RunSummary s = runCase(base, dir + "/out");
-    ASSERT_FALSE(s.unstable) << s.stopReason;
-    EXPECT_EQ(s.excluded, 0u);
-    PartDataFile first = PartDataFile::open(dir + "/out/data/" + partFileName(0));
-    PartDataFile last = PartDataFile::open(dir + "/out/data/" + partFileName(3));
-    EXPECT_EQ(last.count(), first.count());
+    const std::string dir = test::scratchDir("periodic").string();
+    PartDataFile last = runKeepingEveryParticle(c, dir, 3);
     EXPECT_EQ(last.info().periMode, 1);
     EXPECT_NEAR(last.info().periXinc[0], length, 1e-9);
     // Particles moved downstream by more than a period on average: the flow crossed the boundary.
@@ -281,14 +286,8 @@ TEST(SolverCases, SkewedPeriodicLayerStaysStill) {
     for (auto [k, v] : {std::pair{"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.05"}, {"DensityDT", "3"},
                         {"XPeriodicIncY", "0.06"}, {"YPeriodicIncX", "0"}, {"TimeMax", "0.5"}, {"TimeOut", "0.25"}})
         c.parameter(k, v);
-    std::string dir = test::scratchDir("periodic_skewed").string();
-    std::string base = c.write(dir, "Skewed");
-    RunSummary s = runCase(base, dir + "/out");
-    ASSERT_FALSE(s.unstable) << s.stopReason;
-    EXPECT_EQ(s.excluded, 0u);
-    PartDataFile first = PartDataFile::open(dir + "/out/data/" + partFileName(0));
-    PartDataFile last = PartDataFile::open(dir + "/out/data/" + partFileName(2));
-    EXPECT_EQ(last.count(), first.count());
+    const std::string dir = test::scratchDir("periodic_skewed").string();
+    PartDataFile last = runKeepingEveryParticle(c, dir, 2);
     EXPECT_EQ(last.info().periMode, 3);
     EXPECT_NEAR(last.info().periXinc[0], lx, 1e-9);
     EXPECT_NEAR(last.info().periXinc[1], 0.06, 1e-12);
