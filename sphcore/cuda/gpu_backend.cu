@@ -75,23 +75,41 @@ __global__ void cellStarts(const uint32_t* key, uint32_t n, uint32_t nkeys, uint
     start[k] = lo;
 }
 
-template <class T> __global__ void gather(const T* src, T* dst, const uint32_t* index, uint32_t n) {
-    uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < n) dst[i] = src[index[i]];
-}
+// The cell sort's gather of every per-particle array into the new order, fused with packing what the neighbour
+// loop reads into 16-byte words: position relative to the domain corner in float (the double master copy stays
+// for integration) with density, and velocity with pressure. One launch and one read of each array.
+struct SortGather {
+    const uint32_t* index;
+    uint32_t n;
+    const uint32_t* idp; uint32_t* idpOut;
+    const Vec3d* pos; Vec3d* posOut;
+    const Vec3d* posPre; Vec3d* posPreOut;  // null for Verlet, which never reads them
+    const Vec3f* vel; Vec3f* velOut;
+    const Vec3f* velPre; Vec3f* velPreOut;
+    const float* rho; float* rhoOut;
+    const float* rhoPre; float* rhoPreOut;
+    float4* posRho;
+    float4* velPress;
+    Vec3d origin;
+    TaitEos eos;
+};
 
-// Packs what the neighbour loop reads into 16-byte words: position relative to the domain corner in
-// float (the double master copy stays for integration) with density, and velocity with pressure.
-__global__ void packInteraction(TaitEos eos, Vec3d origin, const Vec3d* pos, const Vec3f* vel, const float* rho,
-                                float* press, float4* posRho, float4* velPress, uint32_t n) {
-    uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i >= n) return;
-    float r = rho[i], p = eos.pressure(r);
-    Vec3d q = pos[i];
-    Vec3f v = vel[i];
-    press[i] = p;
-    posRho[i] = make_float4(float(q.x - origin.x), float(q.y - origin.y), float(q.z - origin.z), r);
-    velPress[i] = make_float4(v.x, v.y, v.z, p);
+__global__ void gatherAndPack(SortGather g) {
+    const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= g.n) return;
+    const uint32_t j = g.index[i];
+    const Vec3d q = g.pos[j];
+    const Vec3f v = g.vel[j];
+    const float r = g.rho[j];
+    g.idpOut[i] = g.idp[j];
+    g.posOut[i] = q;
+    if (g.posPre) g.posPreOut[i] = g.posPre[j];
+    g.velOut[i] = v;
+    g.velPreOut[i] = g.velPre[j];
+    g.rhoOut[i] = r;
+    g.rhoPreOut[i] = g.rhoPre[j];
+    g.posRho[i] = make_float4(float(q.x - g.origin.x), float(q.y - g.origin.y), float(q.z - g.origin.z), r);
+    g.velPress[i] = make_float4(v.x, v.y, v.z, g.eos.pressure(r));
 }
 
 struct DeviceView {
@@ -99,45 +117,113 @@ struct DeviceView {
     const Vec3d* pos;
     const Vec3f* vel;
     const float* rho;
-    const float* press;
     const uint32_t* start;
     CellGrid grid;
     float massBound, massFluid;
     Vec3f gravity;
 };
 
-constexpr int kHitCapacity = 32;  // neighbours found per chunk of a cell row before they are evaluated
+// Which periodic images a traversal looks at, fixed per kernel: none (no periodic axis), rows wrapped by whole
+// periods (aligned periodic sides) or the domain's shifted copies (periodic sides with increments).
+enum class Images { None, Whole, Shifted };
+
+// The shift of each of the 3^3 periodic images (index (wx+1) + 3 (wy+1) + 9 (wz+1); 13 is the particle itself):
+// whole periods for Images::Whole, the copies' translations for Images::Shifted.
+struct ImageShifts {
+    float x[27], y[27], z[27];
+};
+
+constexpr uint32_t kFullWarp = 0xffffffffu;
+// Measured on an H100 (bench/RESULTS.md): 48 hits of 32-candidate chunks keep the dam-break kernel at 64 registers
+// and 24 KB of shared memory per block, 8 blocks per multiprocessor; 64 or 80 hits cost registers and blocks.
+constexpr int kChunk = 32;         // candidates filtered between two checks of the hit lists
+constexpr int kHitCapacity = 48;   // neighbours a lane holds before the warp evaluates them together
+constexpr int kImageBits = 27;     // a hit is its neighbour's index, with the image in the bits above
+constexpr uint32_t kIndexMask = (1u << kImageBits) - 1;
 using HitBuffer = uint32_t[kHitCapacity][kBlock];
 
-// Calls pair(b, dr, r2, bIsBoundary) for every neighbour b of particle a within the support, traversing
-// cell rows as the CPU does. Each chunk of a row is first filtered into this thread's column of `hits`
-// and then evaluated, so the lanes of a warp run the pair physics together instead of one lane's hit
-// stalling the others' misses (about 1 candidate in 3 is a neighbour).
-template <PeriodicCopies kCopies, class Pair>
-__device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__ posRho, uint32_t a, float4 pa4,
-                                 bool withBoundary, float support2, HitBuffer& hits, Pair&& pair) {
+// Calls pair(b, posRho[b], dr, r2, bIsBoundary) for every neighbour b of particle a within the support. The 32
+// lanes of a warp walk the same sequence of cell rows (a row the support misses is empty for that lane), filter
+// candidates into their own columns of `hits`, and evaluate the hits together once any lane's column is
+// nearly full: the pair physics then runs with nearly every lane busy, whatever the rows each lane's hits came
+// from. Every lane of the warp must call this (inactive ones with active = false).
+template <Images kImages, class Pair>
+__device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__ posRho, bool active, const Vec3d& p,
+                                 float4 pa4, bool withBoundary, float support2, const ImageShifts& shifts,
+                                 HitBuffer& hits, Pair&& pair) {
     const uint32_t nc = uint32_t(v.grid.cellCount()), t = threadIdx.x;
-    visitNeighbourRows<kCopies>(
-        v.grid, v.pos[a], withBoundary, [&](int c) { return v.start[c]; }, [&](int c) { return v.start[nc + c]; },
-        [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
-            const float ax = pa4.x - float(shift.x), ay = pa4.y - float(shift.y), az = pa4.z - float(shift.z);
-            for (uint32_t c0 = b0; c0 < b1; c0 += kHitCapacity) {
-                const uint32_t c1 = min(c0 + uint32_t(kHitCapacity), b1);
-                int count = 0;
-                for (uint32_t b = c0; b < c1; ++b) {
-                    const float4 pb = posRho[b];
-                    const float dx = ax - pb.x, dy = ay - pb.y, dz = az - pb.z;
-                    const float r2 = dx * dx + dy * dy + dz * dz;
-                    if (r2 < support2 && r2 >= 1e-18f) hits[count++][t] = b;
-                }
-                for (int k = 0; k < count; ++k) {
-                    const uint32_t b = hits[k][t];
-                    const float4 pb = posRho[b];
-                    const Vec3f dr{ax - pb.x, ay - pb.y, az - pb.z};
-                    pair(b, dr, norm2(dr), bound);
-                }
+    int count = 0;
+    auto flush = [&]() {
+        for (int k = 0; k < count; ++k) {
+            const uint32_t e = hits[k][t];
+            uint32_t b = e;
+            float ax = pa4.x, ay = pa4.y, az = pa4.z;
+            if constexpr (kImages != Images::None) {
+                b = e & kIndexMask;
+                const uint32_t image = e >> kImageBits;
+                ax -= shifts.x[image], ay -= shifts.y[image], az -= shifts.z[image];
             }
-        });
+            const float4 pb = posRho[b];
+            const Vec3f dr{ax - pb.x, ay - pb.y, az - pb.z};
+            pair(b, pb, dr, norm2(dr), b < v.nb);
+        }
+        count = 0;
+    };
+    auto scan = [&](uint32_t b0, uint32_t b1, uint32_t image) {
+        float ax = pa4.x, ay = pa4.y, az = pa4.z;
+        if constexpr (kImages != Images::None) ax -= shifts.x[image], ay -= shifts.y[image], az -= shifts.z[image];
+        const uint32_t tag = kImages != Images::None ? image << kImageBits : 0u;
+        for (uint32_t c0 = b0; __any_sync(kFullWarp, c0 < b1); c0 += kChunk) {
+            if (__any_sync(kFullWarp, count > kHitCapacity - kChunk)) flush();
+            const uint32_t c1 = min(c0 + uint32_t(kChunk), b1);
+            for (uint32_t b = c0; b < c1; ++b) {
+                const float4 pb = posRho[b];
+                const float dx = ax - pb.x, dy = ay - pb.y, dz = az - pb.z;
+                const float r2 = dx * dx + dy * dy + dz * dz;
+                if (r2 < support2 && r2 >= 1e-18f) hits[count++][t] = b | tag;
+            }
+        }
+    };
+    auto rows = [&](const Vec3d& q, bool wrap, bool reachable, uint32_t copy) {
+        const CellGrid& g = v.grid;
+        const RowSegments seg = RowSegments::around(g, q);
+        const int R = g.reach, parts = wrap && g.perX ? 3 : 1;
+        const int dyLo = g.twoD ? 0 : -R, dyHi = g.twoD ? 0 : R;
+        for (int dz = -R; dz <= R; ++dz)
+            for (int dy = dyLo; dy <= dyHi; ++dy)
+                for (int part = 0; part < parts; ++part) {
+                    int c0 = 0, c1 = 0, w[3] = {0, 0, 0};
+                    const bool ok = reachable && seg.segment(g, wrap, dz, dy, part, c0, c1, w);
+                    const uint32_t image = wrap ? uint32_t((w[0] + 1) + 3 * (w[1] + 1) + 9 * (w[2] + 1)) : copy;
+                    uint32_t bb0 = 0, bb1 = 0, fb0 = 0, fb1 = 0;
+                    if (ok) {
+                        if (withBoundary) bb0 = v.start[c0], bb1 = v.start[c1];
+                        fb0 = v.start[nc + c0], fb1 = v.start[nc + c1];
+                    }
+                    scan(bb0, bb1, image);
+                    scan(fb0, fb1, image);
+                }
+    };
+    if constexpr (kImages == Images::Shifted) {
+        // Each copy T of the domain around p - T (the neighbours whose image b + T is near p), as on the host.
+        const CellGrid& g = v.grid;
+        const double reach2 = g.support * g.support;
+        const Vec3d hi{g.min.x + g.nx * g.side.x, g.min.y + g.ny * g.side.y, g.min.z + g.nz * g.side.z};
+        for (int ix = g.perX ? -1 : 0; ix <= (g.perX ? 1 : 0); ++ix)
+            for (int iy = g.perY ? -1 : 0; iy <= (g.perY ? 1 : 0); ++iy)
+                for (int iz = g.perZ ? -1 : 0; iz <= (g.perZ ? 1 : 0); ++iz) {
+                    const Vec3d tr = double(ix) * g.tx + double(iy) * g.ty + double(iz) * g.tz;
+                    const Vec3d q = p - tr;
+                    auto out = [](double x, double lo, double up) { return x < lo ? lo - x : (x > up ? x - up : 0.0); };
+                    const double ex = out(q.x, g.min.x, hi.x), ey = g.twoD ? 0.0 : out(q.y, g.min.y, hi.y),
+                                 ez = out(q.z, g.min.z, hi.z);
+                    rows(q, false, active && ex * ex + ey * ey + ez * ez < reach2,
+                         uint32_t((ix + 1) + 3 * (iy + 1) + 9 * (iz + 1)));
+                }
+    } else {
+        rows(p, true, active, 13u);
+    }
+    flush();
 }
 
 // Laminar+SPS in the force pass: each particle's T = tau/rho of the previous evaluation in the current order
@@ -150,37 +236,38 @@ struct SpsView {
 };
 
 // One thread per particle gathers from its neighbours; with kSps the SPS stress divergence and strain rate
-// come from the same traversal.
-template <class In, bool kSps, PeriodicCopies kCopies>
+// come from the same traversal. Every lane runs the traversal (see forEachNeighbour), so none returns early.
+template <class In, bool kSps, Images kImages>
 __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const float4* __restrict__ posRho,
                                                    const float4* __restrict__ velPress, Vec3f* ace, float* arho,
-                                                   float* stats, SpsView turbulence) {
+                                                   float* stats, SpsView turbulence, ImageShifts shifts) {
     __shared__ HitBuffer hits;
-    uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
+    const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    const bool active = i < v.n;
+    const uint32_t a = active ? i : 0;
     float myAce = 0.f, myVisc = 0.f, myVel = 0.f;
-    if (a < v.n) {
-        const bool aFluid = a >= v.nb;
-        const float4 pa4 = posRho[a], va4 = velPress[a];
-        const Vec3f va{va4.x, va4.y, va4.z};
-        const float rhoA = pa4.w, pA = va4.w;
-        InteractionSums sum;
-        SpsPairSums turb;
-        if constexpr (kSps)
-            if (aFluid) turb.taOverRho = scaled(turbulence.tau[a], 1.f / rhoA);
-        forEachNeighbour<kCopies>(v, posRho, a, pa4, aFluid, in.support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
-            const float4 vb = velPress[b];
-            const Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
-            const float rhoB = posRho[b].w;
-            if (!aFluid) {
-                in.boundaryFrom(dr, r2, dv, v.massFluid, sum);
-                return;
-            }
-            // Constant bIsBoundary per call, so each copy of the pair physics is specialised for its side.
-            const PairFactors f = bound ? in.fluidFrom(dr, r2, dv, rhoA, pA, rhoB, vb.w, v.massBound, true, sum)
-                                        : in.fluidFrom(dr, r2, dv, rhoA, pA, rhoB, vb.w, v.massFluid, false, sum);
-            if constexpr (kSps)
-                turb.add(turbulence.sps, turbulence.tau[b], dv, dr, f.fac, f.invRhoB, bound ? v.massBound : v.massFluid);
-        });
+    const bool aFluid = active && a >= v.nb;
+    const float4 pa4 = posRho[a], va4 = velPress[a];
+    const Vec3f va{va4.x, va4.y, va4.z};
+    const float rhoA = pa4.w, pA = va4.w;
+    InteractionSums sum;
+    SpsPairSums turb;
+    if constexpr (kSps)
+        if (aFluid) turb.taOverRho = scaled(turbulence.tau[a], 1.f / rhoA);
+    forEachNeighbour<kImages>(v, posRho, active, v.pos[a], pa4, aFluid, in.support2, shifts, hits,
+                              [&](uint32_t b, float4 pb, Vec3f dr, float r2, bool bound) {
+        const float4 vb = velPress[b];
+        const Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
+        if (!aFluid) {
+            in.boundaryFrom(dr, r2, dv, v.massFluid, sum);
+            return;
+        }
+        // The side of b is known per hit only: the pair physics takes it as a value (selects, not branches).
+        const float massB = bound ? v.massBound : v.massFluid;
+        const PairFactors f = in.fluidFrom(dr, r2, dv, rhoA, pA, pb.w, vb.w, massB, bound, sum);
+        if constexpr (kSps) turb.add(turbulence.sps, turbulence.tau[b], dv, dr, f.fac, f.invRhoB, massB);
+    });
+    if (active) {
         if (aFluid) {
             myAce = sqrtf(norm2(sum.ace));
             myVel = norm2(va);
@@ -210,22 +297,25 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
 
 // Each fluid particle's SPS stress from the velocities now: the extra traversal run at the start and after
 // each output (see ForceEvaluator::refreshTurbulence).
-template <class Kernel, PeriodicCopies kCopies>
+template <class Kernel, Images kImages>
 __global__ void __launch_bounds__(kBlock) spsStressKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v,
                                                           const float4* __restrict__ posRho,
-                                                          const float4* __restrict__ velPress, SymTensor* tau) {
+                                                          const float4* __restrict__ velPress, SymTensor* tau,
+                                                          ImageShifts shifts) {
     __shared__ HitBuffer hits;
-    uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
-    if (a >= v.n) return;
-    if (a < v.nb) { tau[a] = SymTensor{}; return; }
+    const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    const bool active = i < v.n;
+    const uint32_t a = active ? i : 0;
+    const bool aFluid = active && a >= v.nb;
     const float4 pa4 = posRho[a], va4 = velPress[a];
     StrainRate g;
-    forEachNeighbour<kCopies>(v, posRho, a, pa4, true, support2, hits, [&](uint32_t b, Vec3f dr, float r2, bool bound) {
+    forEachNeighbour<kImages>(v, posRho, aFluid, v.pos[a], pa4, true, support2, shifts, hits,
+                              [&](uint32_t b, float4 pb, Vec3f dr, float r2, bool bound) {
         const float4 vb = velPress[b];
         g.add(Vec3f{vb.x - va4.x, vb.y - va4.y, vb.z - va4.z}, dr, k.fac(sqrtf(r2)),
-              (bound ? v.massBound : v.massFluid) / posRho[b].w);
+              (bound ? v.massBound : v.massFluid) / pb.w);
     });
-    tau[a] = sps.stress(g);
+    if (active) tau[a] = aFluid ? sps.stress(g) : SymTensor{};
 }
 
 // The previous evaluation's stresses, kept by particle id, in this evaluation's order.
@@ -364,16 +454,20 @@ public:
         CK(cudaGetDeviceProperties(&prop, device));
         name_ = std::string("GPU (CUDA, ") + prop.name + ")";
         grid_ = makeSimulationGrid(c);
+        shifts_ = imageShifts(grid_);
         eos_ = TaitEos::make(c.b, c.rho0, c.gamma);
         size_t cap = s.idp.capacity();
         cap_ = cap;
+        if (grid_.periodic() && cap > kIndexMask)
+            throw std::runtime_error("-gpu: periodic runs hold at most " + std::to_string(kIndexMask) +
+                                     " particles (a neighbour's index shares 32 bits with its periodic image)");
         idp_.alloc(cap); idpAlt_.alloc(cap);
         pos_.alloc(cap); posAlt_.alloc(cap);
         symplectic_ = c.step == StepKind::Symplectic;
         if (symplectic_) { posPre_.alloc(cap); posPreAlt_.alloc(cap); }  // Verlet never reads step-start positions
         vel_.alloc(cap); velAlt_.alloc(cap); velPre_.alloc(cap); velPreAlt_.alloc(cap);
         rho_.alloc(cap); rhoAlt_.alloc(cap); rhoPre_.alloc(cap); rhoPreAlt_.alloc(cap);
-        ace_.alloc(cap); arho_.alloc(cap); press_.alloc(cap);
+        ace_.alloc(cap); arho_.alloc(cap);
         key_.alloc(cap); keyAlt_.alloc(cap); index_.alloc(cap); indexAlt_.alloc(cap);
         nkeys_ = uint32_t(2 * grid_.cellCount());
         start_.alloc(nkeys_ + 1);
@@ -401,7 +495,7 @@ public:
     size_t bytesPerParticle() const override {
         const size_t state = sizeof(uint32_t) + (symplectic_ ? 2 : 1) * sizeof(Vec3d) + 2 * sizeof(Vec3f) + 2 * sizeof(float);
         return 2 * state                                                      // state + sort copies
-               + sizeof(Vec3f) + 2 * sizeof(float) + 4 * sizeof(uint32_t)   // forces, sort keys
+               + sizeof(Vec3f) + sizeof(float) + 4 * sizeof(uint32_t)       // forces, sort keys
                + 2 * sizeof(float4)                                         // packed for the loop
                + (sps_ ? 2 * sizeof(SymTensor) : 0);                        // SPS stresses
     }
@@ -436,9 +530,6 @@ public:
 
     ForceStats computeForces() override {
         sortByCell();
-        packInteraction<<<blocks(n_), kBlock>>>(eos_, grid_.min, pos_.p, vel_.p, rho_.p, press_.p, posRho_.p,
-                                                velPress_.p, n_);
-        CK_LAUNCH("packInteraction");
         CK(cudaMemsetAsync(stats_.p, 0, 3 * sizeof(float)));
         launchInteract();
         float st[3];
@@ -477,10 +568,10 @@ public:
         sortByCell();
         withPeriodicCopies([&](auto copies) {
             shepardKernel<decltype(in_.kernel), decltype(copies)::value><<<blocks(n_), kBlock>>>(
-                in_.kernel, in_.support2, view(), press_.p);
+                in_.kernel, in_.support2, view(), rhoAlt_.p);  // free until the next sort
         });
         CK_LAUNCH("shepard");
-        copyFluidDensity<<<blocks(n_), kBlock>>>(press_.p, rho_.p, nb_, n_);
+        copyFluidDensity<<<blocks(n_), kBlock>>>(rhoAlt_.p, rho_.p, nb_, n_);
         CK_LAUNCH("copyFluidDensity");
     }
 
@@ -510,7 +601,7 @@ public:
 
 private:
     DeviceView view() const {
-        return {n_, nb_, pos_.p, vel_.p, rho_.p, press_.p, start_.p, grid_, float(c_.massBound), float(c_.massFluid),
+        return {n_, nb_, pos_.p, vel_.p, rho_.p, start_.p, grid_, float(c_.massBound), float(c_.massFluid),
                 Vec3f{float(c_.gx), float(c_.gy), float(c_.gz)}};
     }
     StepArrays stepArrays() {
@@ -524,32 +615,53 @@ private:
         else use(std::integral_constant<PeriodicCopies, PeriodicCopies::Aligned>{});
     }
 
+    // Calls use(images) with the periodic images the grid has, as a compile-time constant.
+    template <class Use> void withImages(Use&& use) {
+        if (grid_.skewed) use(std::integral_constant<Images, Images::Shifted>{});
+        else if (grid_.periodic()) use(std::integral_constant<Images, Images::Whole>{});
+        else use(std::integral_constant<Images, Images::None>{});
+    }
+
+    static ImageShifts imageShifts(const CellGrid& g) {
+        ImageShifts s{};
+        for (int iz = -1; iz <= 1; ++iz)
+            for (int iy = -1; iy <= 1; ++iy)
+                for (int ix = -1; ix <= 1; ++ix) {
+                    const int k = (ix + 1) + 3 * (iy + 1) + 9 * (iz + 1);
+                    const Vec3d t = g.skewed ? double(ix) * g.tx + double(iy) * g.ty + double(iz) * g.tz
+                                             : Vec3d{ix * g.period.x, iy * g.period.y, iz * g.period.z};
+                    s.x[k] = float(t.x), s.y[k] = float(t.y), s.z[k] = float(t.z);
+                }
+        return s;
+    }
+
     void launchInteract() {
-        withPeriodicCopies([&](auto copies) {
-            constexpr PeriodicCopies kCopies = decltype(copies)::value;
+        withImages([&](auto images) {
+            constexpr Images kImages = decltype(images)::value;
             if constexpr (std::is_same_v<typename In::ViscoType, LaminarViscosity>) {
                 if (sps_) {
                     if (freshStress_)
-                        spsStressKernel<decltype(in_.kernel), kCopies><<<blocks(n_), kBlock>>>(
-                            in_.kernel, in_.support2, *sps_, view(), posRho_.p, velPress_.p, tau_.p);
+                        spsStressKernel<decltype(in_.kernel), kImages><<<blocks(n_), kBlock>>>(
+                            in_.kernel, in_.support2, *sps_, view(), posRho_.p, velPress_.p, tau_.p, shifts_);
                     else
                         gatherStress<<<blocks(n_), kBlock>>>(tauById_.p, idp_.p, nb_, n_, tau_.p);
                     CK_LAUNCH(freshStress_ ? "spsStress" : "gatherStress");
                     freshStress_ = false;
-                    interact<In, true, kCopies><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p,
+                    interact<In, true, kImages><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p,
                                                                         arho_.p, stats_.p,
-                                                                        SpsView{*sps_, tau_.p, tauById_.p, idp_.p});
+                                                                        SpsView{*sps_, tau_.p, tauById_.p, idp_.p},
+                                                                        shifts_);
                     CK_LAUNCH("interact");
                     return;
                 }
             }
-            interact<In, false, kCopies><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p,
-                                                                 stats_.p, SpsView{});
+            interact<In, false, kImages><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p,
+                                                                 stats_.p, SpsView{}, shifts_);
             CK_LAUNCH("interact");
         });
     }
 
-    // Radix sort of (cell key, index), then every array gathered into the sorted order.
+    // Radix sort of (cell key, index), then every array gathered into the sorted order and packed for the loop.
     void sortByCell() {
         cellKeys<<<blocks(n_), kBlock>>>(grid_, pos_.p, n_, nb_, key_.p, index_.p);
         CK_LAUNCH("cellKeys");
@@ -558,15 +670,11 @@ private:
                                            sortBits_));
         cellStarts<<<blocks(nkeys_ + 1), kBlock>>>(keyAlt_.p, n_, nkeys_, start_.p);
         CK_LAUNCH("cellStarts");
-        const uint32_t* ix = indexAlt_.p;
-        gather<<<blocks(n_), kBlock>>>(idp_.p, idpAlt_.p, ix, n_);
-        gather<<<blocks(n_), kBlock>>>(pos_.p, posAlt_.p, ix, n_);
-        if (symplectic_) gather<<<blocks(n_), kBlock>>>(posPre_.p, posPreAlt_.p, ix, n_);
-        gather<<<blocks(n_), kBlock>>>(vel_.p, velAlt_.p, ix, n_);
-        gather<<<blocks(n_), kBlock>>>(velPre_.p, velPreAlt_.p, ix, n_);
-        gather<<<blocks(n_), kBlock>>>(rho_.p, rhoAlt_.p, ix, n_);
-        gather<<<blocks(n_), kBlock>>>(rhoPre_.p, rhoPreAlt_.p, ix, n_);
-        CK_LAUNCH("gather");
+        gatherAndPack<<<blocks(n_), kBlock>>>(SortGather{
+            indexAlt_.p, n_, idp_.p, idpAlt_.p, pos_.p, posAlt_.p, symplectic_ ? posPre_.p : nullptr, posPreAlt_.p,
+            vel_.p, velAlt_.p, velPre_.p, velPreAlt_.p, rho_.p, rhoAlt_.p, rhoPre_.p, rhoPreAlt_.p, posRho_.p,
+            velPress_.p, grid_.min, eos_});
+        CK_LAUNCH("gatherAndPack");
         std::swap(idp_.p, idpAlt_.p);
         std::swap(pos_.p, posAlt_.p);
         std::swap(posPre_.p, posPreAlt_.p);
@@ -581,6 +689,7 @@ private:
     ParticleState& s_;
     std::string name_;
     CellGrid grid_;
+    ImageShifts shifts_{};
     TaitEos eos_;
     size_t cap_ = 0;
     uint32_t n_ = 0, nb_ = 0, nkeys_ = 0;
@@ -589,7 +698,7 @@ private:
     DeviceBuffer<Vec3d> pos_, posAlt_, posPre_, posPreAlt_;  // posPre only for Symplectic
     bool symplectic_ = false;
     DeviceBuffer<Vec3f> vel_, velAlt_, velPre_, velPreAlt_, ace_;
-    DeviceBuffer<float> rho_, rhoAlt_, rhoPre_, rhoPreAlt_, arho_, press_, stats_;
+    DeviceBuffer<float> rho_, rhoAlt_, rhoPre_, rhoPreAlt_, arho_, stats_;
     DeviceBuffer<uint8_t> sortTemp_;
     DeviceBuffer<RigidMotionStep> motion_;
     DeviceBuffer<SymTensor> tau_, tauById_;  // this evaluation's order; the next evaluation's, by particle id

@@ -11,62 +11,96 @@ COAST_HD float cellGap(float o, int d, float s) {
     return g > 0.f ? g : 0.f;
 }
 
+// Where a particle sits in the grid, from which the cell rows its support reaches are enumerated. Row
+// (dz, dy) has up to three segments: part 0, its cells inside the domain, and across a periodic x side
+// part 1 (cells wrapped in from the high side, for x < 0) and part 2 (from the low side). Both traversals
+// below, the host's and the GPU's warp-uniform one, enumerate rows through `segment`.
+struct RowSegments {
+    int cx = 0, cy = 0, cz = 0;
+    float ox = 0, oy = 0, oz = 0;  // metres from the low faces of the particle's own cell
+    float lim2 = 0;
+
+    COAST_HD static RowSegments around(const CellGrid& g, const Vec3d& p) {
+        RowSegments r;
+        g.cellCoords(p, r.cx, r.cy, r.cz);
+        r.ox = float(p.x - g.min.x - r.cx * g.side.x);
+        r.oy = float(p.y - g.min.y - r.cy * g.side.y);
+        r.oz = float(p.z - g.min.z - r.cz * g.side.z);
+        // A little above support^2: float rounding must never skip a cell holding a neighbour.
+        r.lim2 = float(g.support * g.support) * 1.0001f;
+        return r;
+    }
+
+    // Segment `part` of row (dz, dy): cells [c0, c1) and the whole periods w (per axis -1, 0 or 1) that its
+    // particles' images are shifted by; false where the support misses it. Without `wrap`, rows are cut at
+    // the domain.
+    COAST_HD bool segment(const CellGrid& g, bool wrap, int dz, int dy, int part, int& c0, int& c1, int w[3]) const {
+        const float gz = cellGap(oz, dz, float(g.side.z));
+        if (gz * gz >= lim2) return false;
+        int z = cz + dz;
+        w[2] = 0;
+        if (z < 0 || z >= g.nz) {
+            if (!(wrap && g.perZ)) return false;
+            w[2] = z < 0 ? -1 : 1;
+            z -= w[2] * g.nz;
+        }
+        const float gy = g.twoD ? 0.f : cellGap(oy, dy, float(g.side.y));
+        const float rem = lim2 - gz * gz - gy * gy;
+        if (rem <= 0.f) return false;
+        int y = cy + dy;
+        w[1] = 0;
+        if (y < 0 || y >= g.ny) {
+            if (!(wrap && g.perY)) return false;
+            w[1] = y < 0 ? -1 : 1;
+            y -= w[1] * g.ny;
+        }
+        // The cells of this row within reach in x.
+        const float sx = float(g.side.x);
+        auto reaches = [&](int d) { const float gx = cellGap(ox, d, sx); return gx * gx < rem; };
+        int kLo = 0, kHi = 0;
+        while (kLo < g.reach && reaches(-(kLo + 1))) ++kLo;
+        while (kHi < g.reach && reaches(kHi + 1)) ++kHi;
+        const int x0 = cx - kLo, x1 = cx + kHi;
+        if (part == 0) {
+            w[0] = 0;
+            c0 = g.cellIndex(x0 < 0 ? 0 : x0, y, z);
+            c1 = g.cellIndex(x1 > g.nx - 1 ? g.nx - 1 : x1, y, z) + 1;
+            return true;
+        }
+        if (!(wrap && g.perX)) return false;
+        if (part == 1) {
+            if (x0 >= 0) return false;
+            w[0] = -1;
+            c0 = g.cellIndex(x0 + g.nx, y, z);
+            c1 = g.cellIndex(g.nx - 1, y, z) + 1;
+            return true;
+        }
+        if (x1 <= g.nx - 1) return false;
+        w[0] = 1;
+        c0 = g.cellIndex(0, y, z);
+        c1 = g.cellIndex(x1 - g.nx, y, z) + 1;
+        return true;
+    }
+};
+
 // The cell rows around position p that the support reaches, each reported as visit(begin, end, bound,
 // base + wrap shift). With `wrap`, rows beyond a periodic side come from the opposite side (whole
 // periods); without, they are cut at the domain.
 template <class BoundStart, class FluidStart, class Visit>
 COAST_HD void visitRowsAround(const CellGrid& g, const Vec3d& p, const Vec3d& base, bool wrap, bool withBoundary,
                               BoundStart& boundStart, FluidStart& fluidStart, Visit& visit) {
-    int cx, cy, cz;
-    g.cellCoords(p, cx, cy, cz);
-    const int R = g.reach;
-    const float sx = float(g.side.x), sy = float(g.side.y), sz = float(g.side.z);
-    const float ox = float(p.x - g.min.x - cx * g.side.x), oy = float(p.y - g.min.y - cy * g.side.y),
-                oz = float(p.z - g.min.z - cz * g.side.z);
-    // A little above support^2: float rounding must never skip a cell holding a neighbour.
-    const float lim2 = float(g.support * g.support) * 1.0001f;
+    const RowSegments rows = RowSegments::around(g, p);
+    const int R = g.reach, parts = wrap && g.perX ? 3 : 1;
     const int dyLo = g.twoD ? 0 : -R, dyHi = g.twoD ? 0 : R;
-    const bool perX = wrap && g.perX, perY = wrap && g.perY, perZ = wrap && g.perZ;
-    auto range = [&](int c0, int c1, Vec3d shift) {  // cells c0..c1-1 of one row
-        if (withBoundary) visit(boundStart(c0), boundStart(c1), true, shift);
-        visit(fluidStart(c0), fluidStart(c1), false, shift);
-    };
-    for (int dz = -R; dz <= R; ++dz) {
-        const float gz = cellGap(oz, dz, sz);
-        if (gz * gz >= lim2) continue;
-        int z = cz + dz;
-        double shz = base.z;
-        if (z < 0 || z >= g.nz) {
-            if (!perZ) continue;
-            shz += z < 0 ? -g.period.z : g.period.z;
-            z = z < 0 ? z + g.nz : z - g.nz;
-        }
-        for (int dy = dyLo; dy <= dyHi; ++dy) {
-            const float gy = g.twoD ? 0.f : cellGap(oy, dy, sy);
-            const float rem = lim2 - gz * gz - gy * gy;
-            if (rem <= 0.f) continue;
-            int y = cy + dy;
-            double shy = base.y;
-            if (y < 0 || y >= g.ny) {
-                if (!perY) continue;
-                shy += y < 0 ? -g.period.y : g.period.y;
-                y = y < 0 ? y + g.ny : y - g.ny;
+    for (int dz = -R; dz <= R; ++dz)
+        for (int dy = dyLo; dy <= dyHi; ++dy)
+            for (int part = 0; part < parts; ++part) {
+                int c0, c1, w[3];
+                if (!rows.segment(g, wrap, dz, dy, part, c0, c1, w)) continue;
+                const Vec3d shift{base.x + w[0] * g.period.x, base.y + w[1] * g.period.y, base.z + w[2] * g.period.z};
+                if (withBoundary) visit(boundStart(c0), boundStart(c1), true, shift);
+                visit(fluidStart(c0), fluidStart(c1), false, shift);
             }
-            // The cells of this row within reach in x.
-            auto reaches = [&](int d) { const float gx = cellGap(ox, d, sx); return gx * gx < rem; };
-            int kLo = 0, kHi = 0;
-            while (kLo < R && reaches(-(kLo + 1))) ++kLo;
-            while (kHi < R && reaches(kHi + 1)) ++kHi;
-            int x0 = cx - kLo, x1 = cx + kHi;
-            const int a0 = x0 < 0 ? 0 : x0, a1 = x1 > g.nx - 1 ? g.nx - 1 : x1;
-            range(g.cellIndex(a0, y, z), g.cellIndex(a1, y, z) + 1, Vec3d{base.x, shy, shz});
-            if (!perX) continue;
-            if (x0 < 0)
-                range(g.cellIndex(x0 + g.nx, y, z), g.cellIndex(g.nx - 1, y, z) + 1, Vec3d{base.x - g.period.x, shy, shz});
-            if (x1 > g.nx - 1)
-                range(g.cellIndex(0, y, z), g.cellIndex(x1 - g.nx, y, z) + 1, Vec3d{base.x + g.period.x, shy, shz});
-        }
-    }
 }
 
 // Which periodic search a traversal is compiled for: Aligned (no increments: whole-period wraps of the cell
