@@ -250,10 +250,11 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
     const float4 pa4 = posRho[a], va4 = velPress[a];
     const Vec3f va{va4.x, va4.y, va4.z};
     const float rhoA = pa4.w, pA = va4.w;
+    const FluidSelf self = in.self(rhoA, pA);
     InteractionSums sum;
     SpsPairSums turb;
     if constexpr (kSps)
-        if (aFluid) turb.taOverRho = scaled(turbulence.tau[a], 1.f / rhoA);
+        if (aFluid) turb.taOverRho = scaled(turbulence.tau[a], self.invRho);
     forEachNeighbour<kImages>(v, posRho, active, v.pos[a], pa4, aFluid, in.support2, shifts, hits,
                               [&](uint32_t b, float4 pb, Vec3f dr, float r2, bool bound) {
         const float4 vb = velPress[b];
@@ -264,7 +265,7 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
         }
         // The side of b is known per hit only: the pair physics takes it as a value (selects, not branches).
         const float massB = bound ? v.massBound : v.massFluid;
-        const PairFactors f = in.fluidFrom(dr, r2, dv, rhoA, pA, pb.w, vb.w, massB, bound, sum);
+        const PairFactors f = in.fluidFrom(dr, r2, dv, self, pb.w, vb.w, massB, bound, sum);
         if constexpr (kSps) turb.add(turbulence.sps, turbulence.tau[b], dv, dr, f.fac, f.invRhoB, massB);
     });
     if (active) {

@@ -9,8 +9,15 @@ struct InteractionSums {
     Vec3f ace{0.f, 0.f, 0.f};  // dv/dt without gravity
     float arho = 0.f;          // drho/dt without density diffusion
     float diffusion = 0.f;     // density diffusion's share of drho/dt
-    bool nearBoundary = false; // some neighbour is a boundary particle
+    int nearBoundary = 0;      // some neighbour is a boundary particle (an int: one OR per pair)
     float viscdt = 0.f;        // max h (v_ab . r_ab)/(r^2+eta^2), for the time step
+};
+
+// What fluid particle a brings to each of its pairs, formed once per particle instead of once per pair.
+struct FluidSelf {
+    float rho, p;
+    float invRho;
+    float tensile;  // p / rho^2 scaled by the tensile correction's factor for the sign of p
 };
 
 // What one pair evaluation computed that other terms of the same pair reuse.
@@ -28,8 +35,13 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
     Diffusion diffusion;
     float h = 0, eta2 = 0, support2 = 0;
 
+    COAST_HD FluidSelf self(float rhoA, float pA) const {
+        const float invRho = 1.f / rhoA;
+        return {rhoA, pA, invRho, pA * invRho * invRho * tensileFactor(pA)};
+    }
+
     // Fluid particle a gathers from neighbour b (fluid or boundary); dr = r_a - r_b, dv = v_a - v_b.
-    COAST_HD PairFactors fluidFrom(Vec3f dr, float r2, Vec3f dv, float rhoA, float pA, float rhoB, float pB,
+    COAST_HD PairFactors fluidFrom(Vec3f dr, float r2, Vec3f dv, const FluidSelf& a, float rhoB, float pB,
                                    float massB, bool bIsBoundary, InteractionSums& s) const {
         // One reciprocal square root and two reciprocals serve every term of the pair.
         const float invR = reciprocalSqrt(r2), r = r2 * invR;
@@ -37,17 +49,17 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
         float w = 0.f, fac;
         if constexpr (Kernel::kTensileCorrection) kernel.wAndFacInside(r, invR, w, fac);
         else fac = kernel.facInside(r, invR);
-        float prs = (pA + pB) / rhoA * invRhoB;
-        if constexpr (Kernel::kTensileCorrection) prs += tensile(w, rhoA, pA, invRhoB, pB);
+        float prs = (a.p + pB) * (a.invRho * invRhoB);
+        if constexpr (Kernel::kTensileCorrection) prs += tensile(w, a.tensile, invRhoB, pB);
         s.ace += (-massB * prs * fac) * dr;
         const float dvdr = dot(dv, dr);
-        s.ace += visco.accel(dr, r2, dv, dvdr, invR2eta, rhoA, rhoB, massB, fac, bIsBoundary);
+        s.ace += visco.accel(dr, r2, dv, dvdr, invR2eta, a.rho, rhoB, massB, fac, bIsBoundary);
         s.arho += massB * dvdr * fac;
         if constexpr (Diffusion::kActive) {
             if (!bIsBoundary || Diffusion::kWithBoundary)
-                s.diffusion += diffusion.term(rhoA, rhoB, invRhoB, dr.z, fac, massB, r2 * invR2eta);
+                s.diffusion += diffusion.term(a.rho, rhoB, invRhoB, dr.z, fac, massB, r2 * invR2eta);
         }
-        s.nearBoundary = s.nearBoundary || bIsBoundary;
+        s.nearBoundary |= int(bIsBoundary);
         float vdt = h * dvdr * invR2eta;
         s.viscdt = vdt > s.viscdt ? vdt : s.viscdt;
         return {fac, invRhoB};
@@ -72,13 +84,14 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
         s.viscdt = vdt > s.viscdt ? vdt : s.viscdt;
     }
 
-    // Monaghan (2000) artificial pressure against tensile instability: R (W/W(dp))^4.
-    COAST_HD float tensile(float w, float rhoA, float pA, float invRhoB, float pB) const {
-        float ra = pA / (rhoA * rhoA) * (pA > 0.f ? 0.01f : -0.2f);
-        float rb = pB * invRhoB * invRhoB * (pB > 0.f ? 0.01f : -0.2f);
+    // Monaghan (2000) artificial pressure against tensile instability: R (W/W(dp))^4, R = 0.01 p/rho^2 per
+    // particle under compression and -0.2 p/rho^2 under tension.
+    COAST_HD static float tensileFactor(float p) { return p > 0.f ? 0.01f : -0.2f; }
+    COAST_HD float tensile(float w, float tensileA, float invRhoB, float pB) const {
+        const float rb = pB * invRhoB * invRhoB * tensileFactor(pB);
         float f = w * kernel.invWdp;
         f *= f;
-        return (ra + rb) * f * f;
+        return (tensileA + rb) * f * f;
     }
 };
 

@@ -45,6 +45,7 @@ ForceStats computeForcesCpu(const In& in, const TaitEos& eos, const ParticleStat
         const Vec3d pa = s.pos[a];
         const Vec3f va = s.vel[a];
         const float rhoA = s.rho[a], pA = press[a];
+        const FluidSelf self = in.self(rhoA, pA);
         InteractionSums sum;
         SpsPairSums turb;
         if constexpr (kSps)
@@ -65,13 +66,13 @@ ForceStats computeForcesCpu(const In& in, const TaitEos& eos, const ParticleStat
             else if (bound)
                 loop([&](uint32_t b, Vec3f dr, float r2) {
                     const Vec3f dv = va - s.vel[b];
-                    const PairFactors f = in.fluidFrom(dr, r2, dv, rhoA, pA, s.rho[b], press[b], massBound, true, sum);
+                    const PairFactors f = in.fluidFrom(dr, r2, dv, self, s.rho[b], press[b], massBound, true, sum);
                     if constexpr (kSps) turb.add(turbulence->sps, turbulence->tau[b], dv, dr, f.fac, f.invRhoB, massBound);
                 });
             else
                 loop([&](uint32_t b, Vec3f dr, float r2) {
                     const Vec3f dv = va - s.vel[b];
-                    const PairFactors f = in.fluidFrom(dr, r2, dv, rhoA, pA, s.rho[b], press[b], massFluid, false, sum);
+                    const PairFactors f = in.fluidFrom(dr, r2, dv, self, s.rho[b], press[b], massFluid, false, sum);
                     if constexpr (kSps) turb.add(turbulence->sps, turbulence->tau[b], dv, dr, f.fac, f.invRhoB, massFluid);
                 });
         });

@@ -68,14 +68,14 @@ TEST(FourtakasDiffusion, InnerVariantLeavesOutFluidNextToABoundary) {
     const Vec3f dr{0.02f, 0.f, 0.f}, dv{0.f, 0.f, 0.f};
     const float r2 = norm2(dr);
     InteractionSums fluidOnly, withWall, fullWall;
-    inner.fluidFrom(dr, r2, dv, 1010.f, 0.f, 1000.f, 0.f, 0.008f, false, fluidOnly);
+    inner.fluidFrom(dr, r2, dv, inner.self(1010.f, 0.f), 1000.f, 0.f, 0.008f, false, fluidOnly);
     EXPECT_FALSE(fluidOnly.nearBoundary);
     EXPECT_LT(inner.densityRate(fluidOnly), 0.f);  // denser than the neighbour: density falls
-    inner.fluidFrom(dr, r2, dv, 1010.f, 0.f, 1000.f, 0.f, 0.008f, false, withWall);
-    inner.fluidFrom(Vec3f{0.f, 0.f, 0.02f}, r2, dv, 1010.f, 0.f, 1000.f, 0.f, 0.008f, true, withWall);
+    inner.fluidFrom(dr, r2, dv, inner.self(1010.f, 0.f), 1000.f, 0.f, 0.008f, false, withWall);
+    inner.fluidFrom(Vec3f{0.f, 0.f, 0.02f}, r2, dv, inner.self(1010.f, 0.f), 1000.f, 0.f, 0.008f, true, withWall);
     EXPECT_TRUE(withWall.nearBoundary);
     EXPECT_EQ(inner.densityRate(withWall), withWall.arho);  // no diffusion next to the wall
-    full.fluidFrom(dr, r2, dv, 1010.f, 0.f, 1000.f, 0.f, 0.008f, false, fullWall);
-    full.fluidFrom(Vec3f{0.f, 0.f, 0.02f}, r2, dv, 1010.f, 0.f, 1000.f, 0.f, 0.008f, true, fullWall);
+    full.fluidFrom(dr, r2, dv, full.self(1010.f, 0.f), 1000.f, 0.f, 0.008f, false, fullWall);
+    full.fluidFrom(Vec3f{0.f, 0.f, 0.02f}, r2, dv, full.self(1010.f, 0.f), 1000.f, 0.f, 0.008f, true, fullWall);
     EXPECT_LT(full.densityRate(fullWall), 2.f * inner.densityRate(fluidOnly) * 0.99f);  // both pairs diffuse
 }
