@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -62,17 +63,24 @@ __global__ void cellKeys(CellGrid g, const Vec3d* pos, uint32_t n, uint32_t nb, 
     index[i] = i;
 }
 
-// start[k] = first sorted position whose key is >= k, for k in [0, 2 nc].
-__global__ void cellStarts(const uint32_t* key, uint32_t n, uint32_t nkeys, uint32_t* start) {
-    uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
-    if (k > nkeys) return;
-    uint32_t lo = 0, hi = n;
+// start[k] = first sorted position whose key is >= k, for k in [0, 2 nc]. Each block first bounds the positions of
+// its 128 keys with two searches over all keys; its threads then search only that stretch, which sits in L1.
+__device__ uint32_t lowerBound(const uint32_t* key, uint32_t k, uint32_t lo, uint32_t hi) {
     while (lo < hi) {
-        uint32_t mid = (lo + hi) >> 1;
+        const uint32_t mid = (lo + hi) >> 1;
         if (key[mid] < k) lo = mid + 1;
         else hi = mid;
     }
-    start[k] = lo;
+    return lo;
+}
+
+__global__ void cellStarts(const uint32_t* key, uint32_t n, uint32_t nkeys, uint32_t* start) {
+    __shared__ uint32_t stretch[2];
+    const uint32_t k0 = blockIdx.x * blockDim.x;
+    if (threadIdx.x < 2) stretch[threadIdx.x] = lowerBound(key, k0 + threadIdx.x * blockDim.x, 0, n);
+    __syncthreads();
+    const uint32_t k = k0 + threadIdx.x;
+    if (k <= nkeys) start[k] = lowerBound(key, k, stretch[0], stretch[1]);
 }
 
 // The cell sort's gather of every per-particle array into the new order, fused with packing what the neighbour
@@ -483,12 +491,17 @@ public:
             tauById_.alloc(size_t(maxId) + 1);
         }
         count_.alloc(1);
+        CK(cudaMallocHost(&pinned_, 4 * sizeof(float)));
         size_t tmp = 0;
         CK(cub::DeviceRadixSort::SortPairs(nullptr, tmp, key_.p, keyAlt_.p, index_.p, indexAlt_.p, int(cap)));
         sortTemp_.alloc(tmp);
         sortBits_ = 1;
         while ((1u << sortBits_) <= nkeys_) ++sortBits_;
         fromHost();
+    }
+
+    ~GpuBackend() override {
+        if (pinned_) cudaFreeHost(pinned_);
     }
 
     const char* name() const override { return name_.c_str(); }
@@ -533,8 +546,7 @@ public:
         sortByCell();
         CK(cudaMemsetAsync(stats_.p, 0, 3 * sizeof(float)));
         launchInteract();
-        float st[3];
-        CK(cudaMemcpy(st, stats_.p, sizeof st, cudaMemcpyDeviceToHost));
+        const float* st = readBack(stats_.p, 3);
         maxVel2Fluid_ = st[2];
         return {double(st[0]), double(st[1])};
     }
@@ -545,9 +557,7 @@ public:
         CK(cudaMemsetAsync(stats_.p + 3, 0, sizeof(float)));
         if (n_ > from) maxSpeedKernel<<<blocks(n_ - from), kBlock>>>(vel_.p, from, n_, stats_.p + 3);
         CK_LAUNCH("maxSpeed");
-        float v2;
-        CK(cudaMemcpy(&v2, stats_.p + 3, sizeof v2, cudaMemcpyDeviceToHost));
-        return std::sqrt(double(v2));
+        return std::sqrt(double(readBack(stats_.p + 3, 1)[0]));
     }
 
     void verlet(double dt, bool euler) override {
@@ -595,12 +605,20 @@ public:
         flagKernel<<<blocks(n_), kBlock>>>(pos_.p, rho_.p, nb_, n_, l, count_.p);
         CK_LAUNCH("flag");
         uint32_t cnt = 0;
-        CK(cudaMemcpy(&cnt, count_.p, sizeof cnt, cudaMemcpyDeviceToHost));
+        std::memcpy(&cnt, readBack(reinterpret_cast<const float*>(count_.p), 1), sizeof cnt);
         if (cnt) toHost();
         return cnt > 0;
     }
 
 private:
+    // The step's few scalars come back through pinned memory: one DMA, no staging copy, at each of the two
+    // synchronisations of a step.
+    const float* readBack(const float* device, size_t count) {
+        CK(cudaMemcpyAsync(pinned_, device, sizeof(float) * count, cudaMemcpyDeviceToHost));
+        CK(cudaStreamSynchronize(0));
+        return pinned_;
+    }
+
     DeviceView view() const {
         return {n_, nb_, pos_.p, vel_.p, rho_.p, start_.p, grid_, float(c_.massBound), float(c_.massFluid),
                 Vec3f{float(c_.gx), float(c_.gy), float(c_.gz)}};
@@ -706,6 +724,7 @@ private:
     bool freshStress_ = true;
     DeviceBuffer<float4> posRho_, velPress_;
     float maxVel2Fluid_ = 0;
+    float* pinned_ = nullptr;
     std::optional<SpsTurbulence> sps_;
 };
 
