@@ -193,41 +193,21 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
         }
     };
     auto rows = [&](const Vec3d& q, bool wrap, bool reachable, uint32_t copy) {
-        const CellGrid& g = v.grid;
-        const RowSegments seg = RowSegments::around(g, q);
-        const int R = g.reach, parts = wrap && g.perX ? 3 : 1;
-        const int dyLo = g.twoD ? 0 : -R, dyHi = g.twoD ? 0 : R;
-        for (int dz = -R; dz <= R; ++dz)
-            for (int dy = dyLo; dy <= dyHi; ++dy)
-                for (int part = 0; part < parts; ++part) {
-                    int c0 = 0, c1 = 0, w[3] = {0, 0, 0};
-                    const bool ok = reachable && seg.segment(g, wrap, dz, dy, part, c0, c1, w);
-                    const uint32_t image = wrap ? uint32_t((w[0] + 1) + 3 * (w[1] + 1) + 9 * (w[2] + 1)) : copy;
-                    uint32_t bb0 = 0, bb1 = 0, fb0 = 0, fb1 = 0;
-                    if (ok) {
-                        if (withBoundary) bb0 = v.start[c0], bb1 = v.start[c1];
-                        fb0 = v.start[nc + c0], fb1 = v.start[nc + c1];
-                    }
-                    scan(bb0, bb1, image);
-                    scan(fb0, fb1, image);
-                }
+        forEachRowSegment(v.grid, RowSegments::around(v.grid, q), wrap, [&](bool ok, int c0, int c1, const int* w) {
+            const uint32_t image = wrap ? uint32_t((w[0] + 1) + 3 * (w[1] + 1) + 9 * (w[2] + 1)) : copy;
+            uint32_t bb0 = 0, bb1 = 0, fb0 = 0, fb1 = 0;
+            if (ok && reachable) {
+                if (withBoundary) bb0 = v.start[c0], bb1 = v.start[c1];
+                fb0 = v.start[nc + c0], fb1 = v.start[nc + c1];
+            }
+            scan(bb0, bb1, image);
+            scan(fb0, fb1, image);
+        });
     };
     if constexpr (kImages == Images::Shifted) {
-        // Each copy T of the domain around p - T (the neighbours whose image b + T is near p), as on the host.
-        const CellGrid& g = v.grid;
-        const double reach2 = g.support * g.support;
-        const Vec3d hi{g.min.x + g.nx * g.side.x, g.min.y + g.ny * g.side.y, g.min.z + g.nz * g.side.z};
-        for (int ix = g.perX ? -1 : 0; ix <= (g.perX ? 1 : 0); ++ix)
-            for (int iy = g.perY ? -1 : 0; iy <= (g.perY ? 1 : 0); ++iy)
-                for (int iz = g.perZ ? -1 : 0; iz <= (g.perZ ? 1 : 0); ++iz) {
-                    const Vec3d tr = double(ix) * g.tx + double(iy) * g.ty + double(iz) * g.tz;
-                    const Vec3d q = p - tr;
-                    auto out = [](double x, double lo, double up) { return x < lo ? lo - x : (x > up ? x - up : 0.0); };
-                    const double ex = out(q.x, g.min.x, hi.x), ey = g.twoD ? 0.0 : out(q.y, g.min.y, hi.y),
-                                 ez = out(q.z, g.min.z, hi.z);
-                    rows(q, false, active && ex * ex + ey * ey + ez * ez < reach2,
-                         uint32_t((ix + 1) + 3 * (iy + 1) + 9 * (iz + 1)));
-                }
+        forEachShiftedCopy(v.grid, p, [&](const Vec3d& q, const Vec3d&, int copy, bool reachable) {
+            rows(q, false, active && reachable, uint32_t(copy));
+        });
     } else {
         rows(p, true, active, 13u);
     }

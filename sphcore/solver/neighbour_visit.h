@@ -31,6 +31,16 @@ struct RowSegments {
         return r;
     }
 
+    // Brings cell index i of an axis of n cells into the domain across a periodic side, w the periods crossed.
+    COAST_HD static bool intoDomain(int& i, int n, bool periodic, int& w) {
+        w = 0;
+        if (i >= 0 && i < n) return true;
+        if (!periodic) return false;
+        w = i < 0 ? -1 : 1;
+        i -= w * n;
+        return true;
+    }
+
     // Segment `part` of row (dz, dy): cells [c0, c1) and the whole periods w (per axis -1, 0 or 1) that its
     // particles' images are shifted by; false where the support misses it. Without `wrap`, rows are cut at
     // the domain.
@@ -38,22 +48,12 @@ struct RowSegments {
         const float gz = cellGap(oz, dz, float(g.side.z));
         if (gz * gz >= lim2) return false;
         int z = cz + dz;
-        w[2] = 0;
-        if (z < 0 || z >= g.nz) {
-            if (!(wrap && g.perZ)) return false;
-            w[2] = z < 0 ? -1 : 1;
-            z -= w[2] * g.nz;
-        }
+        if (!intoDomain(z, g.nz, wrap && g.perZ, w[2])) return false;
         const float gy = g.twoD ? 0.f : cellGap(oy, dy, float(g.side.y));
         const float rem = lim2 - gz * gz - gy * gy;
         if (rem <= 0.f) return false;
         int y = cy + dy;
-        w[1] = 0;
-        if (y < 0 || y >= g.ny) {
-            if (!(wrap && g.perY)) return false;
-            w[1] = y < 0 ? -1 : 1;
-            y -= w[1] * g.ny;
-        }
+        if (!intoDomain(y, g.ny, wrap && g.perY, w[1])) return false;
         // The cells of this row within reach in x.
         const float sx = float(g.side.x);
         auto reaches = [&](int d) { const float gx = cellGap(ox, d, sx); return gx * gx < rem; };
@@ -83,24 +83,53 @@ struct RowSegments {
     }
 };
 
+// Calls use(ok, c0, c1, w) for every row segment around a particle (see RowSegments::segment), in one order
+// whatever the particle's position, so that the lanes of a warp can walk them together; ok is false where the
+// support misses the segment.
+template <class Use>
+COAST_HD void forEachRowSegment(const CellGrid& g, const RowSegments& rows, bool wrap, Use&& use) {
+    const int R = g.reach, parts = wrap && g.perX ? 3 : 1;
+    const int dyLo = g.twoD ? 0 : -R, dyHi = g.twoD ? 0 : R;
+    for (int dz = -R; dz <= R; ++dz)
+        for (int dy = dyLo; dy <= dyHi; ++dy)
+            for (int part = 0; part < parts; ++part) {
+                int c0 = 0, c1 = 0, w[3] = {0, 0, 0};
+                const bool ok = rows.segment(g, wrap, dz, dy, part, c0, c1, w);
+                use(ok, c0, c1, w);
+            }
+}
+
+// Periodic copies shifted by increments do not line up with the cells: the neighbours whose image b + T is near p
+// are searched around q = p - T, for each copy T of the domain. Calls use(q, T, copy, reachable) for each, with
+// copy = (ix + 1) + 3 (iy + 1) + 9 (iz + 1) and reachable false where that copy lies beyond the support.
+template <class Use>
+COAST_HD void forEachShiftedCopy(const CellGrid& g, const Vec3d& p, Use&& use) {
+    const double reach2 = g.support * g.support;
+    const Vec3d hi{g.min.x + g.nx * g.side.x, g.min.y + g.ny * g.side.y, g.min.z + g.nz * g.side.z};
+    auto out = [](double v, double lo, double up) { return v < lo ? lo - v : (v > up ? v - up : 0.0); };
+    for (int ix = g.perX ? -1 : 0; ix <= (g.perX ? 1 : 0); ++ix)
+        for (int iy = g.perY ? -1 : 0; iy <= (g.perY ? 1 : 0); ++iy)
+            for (int iz = g.perZ ? -1 : 0; iz <= (g.perZ ? 1 : 0); ++iz) {
+                const Vec3d t = double(ix) * g.tx + double(iy) * g.ty + double(iz) * g.tz;
+                const Vec3d q = p - t;
+                const double ex = out(q.x, g.min.x, hi.x), ey = g.twoD ? 0.0 : out(q.y, g.min.y, hi.y),
+                             ez = out(q.z, g.min.z, hi.z);
+                use(q, t, (ix + 1) + 3 * (iy + 1) + 9 * (iz + 1), ex * ex + ey * ey + ez * ez < reach2);
+            }
+}
+
 // The cell rows around position p that the support reaches, each reported as visit(begin, end, bound,
 // base + wrap shift). With `wrap`, rows beyond a periodic side come from the opposite side (whole
 // periods); without, they are cut at the domain.
 template <class BoundStart, class FluidStart, class Visit>
 COAST_HD void visitRowsAround(const CellGrid& g, const Vec3d& p, const Vec3d& base, bool wrap, bool withBoundary,
                               BoundStart& boundStart, FluidStart& fluidStart, Visit& visit) {
-    const RowSegments rows = RowSegments::around(g, p);
-    const int R = g.reach, parts = wrap && g.perX ? 3 : 1;
-    const int dyLo = g.twoD ? 0 : -R, dyHi = g.twoD ? 0 : R;
-    for (int dz = -R; dz <= R; ++dz)
-        for (int dy = dyLo; dy <= dyHi; ++dy)
-            for (int part = 0; part < parts; ++part) {
-                int c0, c1, w[3];
-                if (!rows.segment(g, wrap, dz, dy, part, c0, c1, w)) continue;
-                const Vec3d shift{base.x + w[0] * g.period.x, base.y + w[1] * g.period.y, base.z + w[2] * g.period.z};
-                if (withBoundary) visit(boundStart(c0), boundStart(c1), true, shift);
-                visit(fluidStart(c0), fluidStart(c1), false, shift);
-            }
+    forEachRowSegment(g, RowSegments::around(g, p), wrap, [&](bool ok, int c0, int c1, const int* w) {
+        if (!ok) return;
+        const Vec3d shift{base.x + w[0] * g.period.x, base.y + w[1] * g.period.y, base.z + w[2] * g.period.z};
+        if (withBoundary) visit(boundStart(c0), boundStart(c1), true, shift);
+        visit(fluidStart(c0), fluidStart(c1), false, shift);
+    });
 }
 
 // Which periodic search a traversal is compiled for: Aligned (no increments: whole-period wraps of the cell
@@ -123,21 +152,9 @@ COAST_HD void visitNeighbourRows(const CellGrid& g, const Vec3d& p, bool withBou
     } else if constexpr (kCopies == PeriodicCopies::Aligned) {
         visitRowsAround(g, p, Vec3d{0, 0, 0}, true, withBoundary, boundStart, fluidStart, visit);
     } else {
-        // Periodic copies shifted by increments do not line up with the cells: search each copy T of the
-        // domain around p - T (the neighbours whose image b + T is near p), skipping copies out of reach.
-        const double reach2 = g.support * g.support;
-        const Vec3d hi{g.min.x + g.nx * g.side.x, g.min.y + g.ny * g.side.y, g.min.z + g.nz * g.side.z};
-        for (int ix = g.perX ? -1 : 0; ix <= (g.perX ? 1 : 0); ++ix)
-            for (int iy = g.perY ? -1 : 0; iy <= (g.perY ? 1 : 0); ++iy)
-                for (int iz = g.perZ ? -1 : 0; iz <= (g.perZ ? 1 : 0); ++iz) {
-                    const Vec3d t = double(ix) * g.tx + double(iy) * g.ty + double(iz) * g.tz;
-                    const Vec3d q = p - t;
-                    auto out = [](double v, double lo, double up) { return v < lo ? lo - v : (v > up ? v - up : 0.0); };
-                    const double ex = out(q.x, g.min.x, hi.x), ey = g.twoD ? 0.0 : out(q.y, g.min.y, hi.y),
-                                 ez = out(q.z, g.min.z, hi.z);
-                    if (ex * ex + ey * ey + ez * ez >= reach2) continue;
-                    visitRowsAround(g, q, t, false, withBoundary, boundStart, fluidStart, visit);
-                }
+        forEachShiftedCopy(g, p, [&](const Vec3d& q, const Vec3d& t, int, bool reachable) {
+            if (reachable) visitRowsAround(g, q, t, false, withBoundary, boundStart, fluidStart, visit);
+        });
     }
 }
 
