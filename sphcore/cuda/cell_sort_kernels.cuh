@@ -1,0 +1,81 @@
+// The per-step cell sort on the GPU: cell keys, cell starts, and the gather of every array into the sorted order.
+#pragma once
+#include <cuda_runtime.h>
+#include <cstdint>
+
+#include "../physics/tait_eos.h"
+#include "../physics/vec3.h"
+#include "../solver/cell_grid.h"
+
+namespace coast::sph {
+namespace {  // internal linkage: included by gpu_backend.cu only
+
+__global__ void cellKeys(CellGrid g, const Vec3d* pos, uint32_t n, uint32_t nb, uint32_t* key, uint32_t* index) {
+    uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= n) return;
+    int cx, cy, cz;
+    g.cellCoords(pos[i], cx, cy, cz);
+    // Boundary keys first: the sort keeps boundaries in [0, nb) and fluid after them.
+    key[i] = uint32_t(g.cellIndex(cx, cy, cz)) + (i >= nb ? uint32_t(g.cellCount()) : 0u);
+    index[i] = i;
+}
+
+// start[k] = first sorted position whose key is >= k, for k in [0, 2 nc]. Each block first bounds the positions of
+// its 128 keys with two searches over all keys; its threads then search only that stretch, which sits in L1.
+__device__ uint32_t lowerBound(const uint32_t* key, uint32_t k, uint32_t lo, uint32_t hi) {
+    while (lo < hi) {
+        const uint32_t mid = (lo + hi) >> 1;
+        if (key[mid] < k) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo;
+}
+
+__global__ void cellStarts(const uint32_t* key, uint32_t n, uint32_t nkeys, uint32_t* start) {
+    __shared__ uint32_t stretch[2];
+    const uint32_t k0 = blockIdx.x * blockDim.x;
+    if (threadIdx.x < 2) stretch[threadIdx.x] = lowerBound(key, k0 + threadIdx.x * blockDim.x, 0, n);
+    __syncthreads();
+    const uint32_t k = k0 + threadIdx.x;
+    if (k <= nkeys) start[k] = lowerBound(key, k, stretch[0], stretch[1]);
+}
+
+// The cell sort's gather of every per-particle array into the new order, fused with packing what the neighbour
+// loop reads into 16-byte words: position relative to the domain corner in float (the double master copy stays
+// for integration) with density, and velocity with pressure. One launch and one read of each array.
+struct SortGather {
+    const uint32_t* index;
+    uint32_t n;
+    const uint32_t* idp; uint32_t* idpOut;
+    const Vec3d* pos; Vec3d* posOut;
+    const Vec3d* posPre; Vec3d* posPreOut;  // null for Verlet, which never reads them
+    const Vec3f* vel; Vec3f* velOut;
+    const Vec3f* velPre; Vec3f* velPreOut;
+    const float* rho; float* rhoOut;
+    const float* rhoPre; float* rhoPreOut;
+    float4* posRho;
+    float4* velPress;
+    Vec3d origin;
+    TaitEos eos;
+};
+
+__global__ void gatherAndPack(SortGather g) {
+    const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= g.n) return;
+    const uint32_t j = g.index[i];
+    const Vec3d q = g.pos[j];
+    const Vec3f v = g.vel[j];
+    const float r = g.rho[j];
+    g.idpOut[i] = g.idp[j];
+    g.posOut[i] = q;
+    if (g.posPre) g.posPreOut[i] = g.posPre[j];
+    g.velOut[i] = v;
+    g.velPreOut[i] = g.velPre[j];
+    g.rhoOut[i] = r;
+    g.rhoPreOut[i] = g.rhoPre[j];
+    g.posRho[i] = make_float4(float(q.x - g.origin.x), float(q.y - g.origin.y), float(q.z - g.origin.z), r);
+    g.velPress[i] = make_float4(v.x, v.y, v.z, g.eos.pressure(r));
+}
+
+}  // namespace
+}  // namespace coast::sph

@@ -1,0 +1,238 @@
+// The GPU's neighbour passes: the warp-uniform traversal, the force pass (with laminar+SPS), the fresh SPS stress and
+// the Shepard filter.
+#pragma once
+#include <cuda_runtime.h>
+#include <cstdint>
+
+#include "../physics/fluid_interaction.h"
+#include "../physics/shepard_filter.h"
+#include "../physics/sps_turbulence.h"
+#include "../solver/cell_grid.h"
+#include "../solver/neighbour_visit.h"
+#include "block_reduce.cuh"
+
+namespace coast::sph {
+namespace {  // internal linkage: included by gpu_backend.cu only
+
+struct DeviceView {
+    uint32_t n, nb;
+    const Vec3d* pos;
+    const Vec3f* vel;
+    const float* rho;
+    const uint32_t* start;
+    CellGrid grid;
+    float massBound, massFluid;
+    Vec3f gravity;
+};
+
+// Which periodic images a traversal looks at, fixed per kernel: none (no periodic axis), rows wrapped by whole
+// periods (aligned periodic sides) or the domain's shifted copies (periodic sides with increments).
+enum class Images { None, Whole, Shifted };
+
+// The shift of each of the 3^3 periodic images (index (wx+1) + 3 (wy+1) + 9 (wz+1); 13 is the particle itself):
+// whole periods for Images::Whole, the copies' translations for Images::Shifted.
+struct ImageShifts {
+    float x[27], y[27], z[27];
+};
+
+constexpr uint32_t kFullWarp = 0xffffffffu;
+// Measured on an H100 (bench/RESULTS.md): 48 hits of 32-candidate chunks keep the dam-break kernel at 64 registers
+// and 24 KB of shared memory per block, 8 blocks per multiprocessor; 64 or 80 hits cost registers and blocks.
+constexpr int kChunk = 32;         // candidates filtered between two checks of the hit lists
+constexpr int kHitCapacity = 48;   // neighbours a lane holds before the warp evaluates them together
+constexpr int kImageBits = 27;     // a hit is its neighbour's index, with the image in the bits above
+constexpr uint32_t kIndexMask = (1u << kImageBits) - 1;
+using HitBuffer = uint32_t[kHitCapacity][kBlock];
+
+// Calls pair(b, posRho[b], dr, r2, bIsBoundary) for every neighbour b of particle a within the support. The 32
+// lanes of a warp walk the same sequence of cell rows (a row the support misses is empty for that lane), filter
+// candidates into their own columns of `hits`, and evaluate the hits together once any lane's column is
+// nearly full: the pair physics then runs with nearly every lane busy, whatever the rows each lane's hits came
+// from. Every lane of the warp must call this (inactive ones with active = false).
+template <Images kImages, class Pair>
+__device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__ posRho, bool active, const Vec3d& p,
+                                 float4 pa4, bool withBoundary, float support2, const ImageShifts& shifts,
+                                 HitBuffer& hits, Pair&& pair) {
+    const uint32_t nc = uint32_t(v.grid.cellCount()), t = threadIdx.x;
+    int count = 0;
+    auto flush = [&]() {
+        for (int k = 0; k < count; ++k) {
+            const uint32_t e = hits[k][t];
+            uint32_t b = e;
+            float ax = pa4.x, ay = pa4.y, az = pa4.z;
+            if constexpr (kImages != Images::None) {
+                b = e & kIndexMask;
+                const uint32_t image = e >> kImageBits;
+                ax -= shifts.x[image], ay -= shifts.y[image], az -= shifts.z[image];
+            }
+            const float4 pb = posRho[b];
+            const Vec3f dr{ax - pb.x, ay - pb.y, az - pb.z};
+            pair(b, pb, dr, norm2(dr), b < v.nb);
+        }
+        count = 0;
+    };
+    auto scan = [&](uint32_t b0, uint32_t b1, uint32_t image) {
+        float ax = pa4.x, ay = pa4.y, az = pa4.z;
+        if constexpr (kImages != Images::None) ax -= shifts.x[image], ay -= shifts.y[image], az -= shifts.z[image];
+        const uint32_t tag = kImages != Images::None ? image << kImageBits : 0u;
+        for (uint32_t c0 = b0; __any_sync(kFullWarp, c0 < b1); c0 += kChunk) {
+            if (__any_sync(kFullWarp, count > kHitCapacity - kChunk)) flush();
+            const uint32_t c1 = min(c0 + uint32_t(kChunk), b1);
+            for (uint32_t b = c0; b < c1; ++b) {
+                const float4 pb = posRho[b];
+                const float dx = ax - pb.x, dy = ay - pb.y, dz = az - pb.z;
+                const float r2 = dx * dx + dy * dy + dz * dz;
+                if (r2 < support2 && r2 >= 1e-18f) hits[count++][t] = b | tag;
+            }
+        }
+    };
+    auto rows = [&](const Vec3d& q, bool wrap, bool reachable, uint32_t copy) {
+        forEachRowSegment(v.grid, RowSegments::around(v.grid, q), wrap, [&](bool ok, int c0, int c1, const int* w) {
+            const uint32_t image = wrap ? uint32_t((w[0] + 1) + 3 * (w[1] + 1) + 9 * (w[2] + 1)) : copy;
+            uint32_t bb0 = 0, bb1 = 0, fb0 = 0, fb1 = 0;
+            if (ok && reachable) {
+                if (withBoundary) bb0 = v.start[c0], bb1 = v.start[c1];
+                fb0 = v.start[nc + c0], fb1 = v.start[nc + c1];
+            }
+            scan(bb0, bb1, image);
+            scan(fb0, fb1, image);
+        });
+    };
+    if constexpr (kImages == Images::Shifted) {
+        forEachShiftedCopy(v.grid, p, [&](const Vec3d& q, const Vec3d&, int copy, bool reachable) {
+            rows(q, false, active && reachable, uint32_t(copy));
+        });
+    } else {
+        rows(p, true, active, 13u);
+    }
+    flush();
+}
+
+// Laminar+SPS in the force pass: each particle's T = tau/rho of the previous evaluation in the current order
+// (zero for boundaries), and where each fluid particle's next stress is kept, by particle id.
+struct SpsView {
+    SpsTurbulence sps;
+    const SymTensor* tau;
+    SymTensor* tauById;
+    const uint32_t* idp;
+};
+
+// One thread per particle gathers from its neighbours; with kSps the SPS stress divergence and strain rate
+// come from the same traversal. Every lane runs the traversal (see forEachNeighbour), so none returns early.
+template <class In, bool kSps, Images kImages>
+__global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const float4* __restrict__ posRho,
+                                                   const float4* __restrict__ velPress, Vec3f* ace, float* arho,
+                                                   float* stats, SpsView turbulence, ImageShifts shifts) {
+    __shared__ HitBuffer hits;
+    const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    const bool active = i < v.n;
+    const uint32_t a = active ? i : 0;
+    float myAce = 0.f, myVisc = 0.f, myVel = 0.f;
+    const bool aFluid = active && a >= v.nb;
+    const float4 pa4 = posRho[a], va4 = velPress[a];
+    const Vec3f va{va4.x, va4.y, va4.z};
+    const float rhoA = pa4.w, pA = va4.w;
+    const FluidSelf self = in.self(rhoA, pA);
+    InteractionSums sum;
+    SpsPairSums turb;
+    if constexpr (kSps)
+        if (aFluid) turb.taOverRho = scaled(turbulence.tau[a], self.invRho);
+    forEachNeighbour<kImages>(v, posRho, active, v.pos[a], pa4, aFluid, in.support2, shifts, hits,
+                              [&](uint32_t b, float4 pb, Vec3f dr, float r2, bool bound) {
+        const float4 vb = velPress[b];
+        const Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
+        if (!aFluid) {
+            in.boundaryFrom(dr, r2, dv, v.massFluid, sum);
+            return;
+        }
+        // The side of b is known per hit only: the pair physics takes it as a value (selects, not branches).
+        const float massB = bound ? v.massBound : v.massFluid;
+        const PairFactors f = in.fluidFrom(dr, r2, dv, self, pb.w, vb.w, massB, bound, sum);
+        if constexpr (kSps) turb.add(turbulence.sps, turbulence.tau[b], dv, dr, f.fac, f.invRhoB, massB);
+    });
+    if (active) {
+        if (aFluid) {
+            myAce = sqrtf(norm2(sum.ace));
+            myVel = norm2(va);
+            Vec3f total = sum.ace + v.gravity;
+            if constexpr (kSps) {
+                total += turb.ace;
+                turbulence.tauById[turbulence.idp[a]] = turbulence.sps.stress(turb.strain);
+            }
+            ace[a] = total;
+        } else {
+            ace[a] = Vec3f{0.f, 0.f, 0.f};
+        }
+        arho[a] = aFluid ? in.densityRate(sum) : sum.arho;
+        myVisc = sum.viscdt;
+    }
+    float bAce = blockMax(myAce);
+    __syncthreads();
+    float bVisc = blockMax(myVisc);
+    __syncthreads();
+    float bVel = blockMax(myVel);
+    if (threadIdx.x == 0) {
+        atomicMaxPositive(&stats[0], bAce);
+        atomicMaxPositive(&stats[1], bVisc);
+        atomicMaxPositive(&stats[2], bVel);  // max |v|^2 over fluid, for the time step
+    }
+}
+
+// Each fluid particle's SPS stress from the velocities now: the extra traversal run at the start and after
+// each output (see ForceEvaluator::refreshTurbulence).
+template <class Kernel, Images kImages>
+__global__ void __launch_bounds__(kBlock) spsStressKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v,
+                                                          const float4* __restrict__ posRho,
+                                                          const float4* __restrict__ velPress, SymTensor* tau,
+                                                          ImageShifts shifts) {
+    __shared__ HitBuffer hits;
+    const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    const bool active = i < v.n;
+    const uint32_t a = active ? i : 0;
+    const bool aFluid = active && a >= v.nb;
+    const float4 pa4 = posRho[a], va4 = velPress[a];
+    StrainRate g;
+    forEachNeighbour<kImages>(v, posRho, aFluid, v.pos[a], pa4, true, support2, shifts, hits,
+                              [&](uint32_t b, float4 pb, Vec3f dr, float r2, bool bound) {
+        const float4 vb = velPress[b];
+        g.add(Vec3f{vb.x - va4.x, vb.y - va4.y, vb.z - va4.z}, dr, k.fac(sqrtf(r2)),
+              (bound ? v.massBound : v.massFluid) / pb.w);
+    });
+    if (active) tau[a] = aFluid ? sps.stress(g) : SymTensor{};
+}
+
+// The previous evaluation's stresses, kept by particle id, in this evaluation's order.
+__global__ void gatherStress(const SymTensor* tauById, const uint32_t* idp, uint32_t nb, uint32_t n, SymTensor* tau) {
+    uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n) tau[i] = i < nb ? SymTensor{} : tauById[idp[i]];
+}
+
+template <class Kernel, PeriodicCopies kCopies>
+__global__ void shepardKernel(Kernel k, float support2, DeviceView v, float* rhoNew) {
+    uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
+    if (a < v.nb || a >= v.n) return;
+    const Vec3d pa = v.pos[a];
+    const uint32_t nc = uint32_t(v.grid.cellCount());
+    ShepardSums sum;
+    sum.add(v.massFluid, v.rho[a], k.w(0.f));
+    visitNeighbourRows<kCopies>(
+        v.grid, pa, true, [&](int c) { return v.start[c]; }, [&](int c) { return v.start[nc + c]; },
+        [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
+            for (uint32_t b = b0; b < b1; ++b) {
+                if (b == a) continue;
+                Vec3f dr = toFloat(pa - v.pos[b] - shift);
+                float r2 = norm2(dr);
+                if (r2 >= support2) continue;
+                sum.add(bound ? v.massBound : v.massFluid, v.rho[b], k.w(sqrtf(r2)));
+            }
+        });
+    rhoNew[a] = sum.density(v.rho[a]);
+}
+
+__global__ void copyFluidDensity(const float* src, float* dst, uint32_t nb, uint32_t n) {
+    uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= nb && i < n) dst[i] = src[i];
+}
+
+}  // namespace
+}  // namespace coast::sph
