@@ -8,7 +8,6 @@
 #include <type_traits>
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -79,7 +78,7 @@ public:
             tauById_.alloc(size_t(maxId) + 1);
         }
         count_.alloc(1);
-        CK(cudaMallocHost(&pinned_, 4 * sizeof(float)));
+        CK(cudaMallocHost(&pinned_, kPinnedBytes));
         size_t tmp = 0;
         CK(cub::DeviceRadixSort::SortPairs(nullptr, tmp, key_.p, keyAlt_.p, index_.p, indexAlt_.p, int(cap)));
         sortTemp_.alloc(tmp);
@@ -192,8 +191,7 @@ public:
                           float(c_.rhoOutMin), float(c_.rhoOutMax)};
         flagKernel<<<blocks(n_), kBlock>>>(pos_.p, rho_.p, nb_, n_, l, count_.p);
         CK_LAUNCH("flag");
-        uint32_t cnt = 0;
-        std::memcpy(&cnt, readBack(reinterpret_cast<const float*>(count_.p), 1), sizeof cnt);
+        const uint32_t cnt = readBack(count_.p, 1)[0];
         if (cnt) toHost();
         return cnt > 0;
     }
@@ -201,10 +199,10 @@ public:
 private:
     // The step's few scalars come back through pinned memory: one DMA, no staging copy, at each of the two
     // synchronisations of a step.
-    const float* readBack(const float* device, size_t count) {
-        CK(cudaMemcpyAsync(pinned_, device, sizeof(float) * count, cudaMemcpyDeviceToHost));
+    template <class T> const T* readBack(const T* device, size_t count) {
+        CK(cudaMemcpyAsync(pinned_, device, sizeof(T) * count, cudaMemcpyDeviceToHost));
         CK(cudaStreamSynchronize(0));
-        return pinned_;
+        return static_cast<const T*>(pinned_);
     }
 
     DeviceView view() const {
@@ -234,7 +232,7 @@ private:
         for (int iz = -1; iz <= 1; ++iz)
             for (int iy = -1; iy <= 1; ++iy)
                 for (int ix = -1; ix <= 1; ++ix) {
-                    const int k = (ix + 1) + 3 * (iy + 1) + 9 * (iz + 1);
+                    const int k = imageIndex(ix, iy, iz);
                     const Vec3d t = g.skewed ? double(ix) * g.tx + double(iy) * g.ty + double(iz) * g.tz
                                              : Vec3d{ix * g.period.x, iy * g.period.y, iz * g.period.z};
                     s.x[k] = float(t.x), s.y[k] = float(t.y), s.z[k] = float(t.z);
@@ -312,7 +310,8 @@ private:
     bool freshStress_ = true;
     DeviceBuffer<float4> posRho_, velPress_;
     float maxVel2Fluid_ = 0;
-    float* pinned_ = nullptr;
+    static constexpr size_t kPinnedBytes = 16;  // the four floats of stats_ at most
+    void* pinned_ = nullptr;
     std::optional<SpsTurbulence> sps_;
 };
 

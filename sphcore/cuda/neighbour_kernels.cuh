@@ -29,8 +29,8 @@ struct DeviceView {
 // periods (aligned periodic sides) or the domain's shifted copies (periodic sides with increments).
 enum class Images { None, Whole, Shifted };
 
-// The shift of each of the 3^3 periodic images (index (wx+1) + 3 (wy+1) + 9 (wz+1); 13 is the particle itself):
-// whole periods for Images::Whole, the copies' translations for Images::Shifted.
+// The shift of each of the 3^3 periodic images, indexed by imageIndex: whole periods for Images::Whole, the
+// copies' translations for Images::Shifted.
 struct ImageShifts {
     float x[27], y[27], z[27];
 };
@@ -88,7 +88,7 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
     };
     auto rows = [&](const Vec3d& q, bool wrap, bool reachable, uint32_t copy) {
         forEachRowSegment(v.grid, RowSegments::around(v.grid, q), wrap, [&](bool ok, int c0, int c1, const int* w) {
-            const uint32_t image = wrap ? uint32_t((w[0] + 1) + 3 * (w[1] + 1) + 9 * (w[2] + 1)) : copy;
+            const uint32_t image = wrap ? uint32_t(imageIndex(w[0], w[1], w[2])) : copy;
             uint32_t bb0 = 0, bb1 = 0, fb0 = 0, fb1 = 0;
             if (ok && reachable) {
                 if (withBoundary) bb0 = v.start[c0], bb1 = v.start[c1];
@@ -103,7 +103,7 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
             rows(q, false, active && reachable, uint32_t(copy));
         });
     } else {
-        rows(p, true, active, 13u);
+        rows(p, true, active, uint32_t(imageIndex(0, 0, 0)));
     }
     flush();
 }

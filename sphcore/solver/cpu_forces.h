@@ -49,7 +49,7 @@ ForceStats computeForcesCpu(const In& in, const TaitEos& eos, const ParticleStat
         InteractionSums sum;
         SpsPairSums turb;
         if constexpr (kSps)
-            if (aFluid) turb.taOverRho = scaled(turbulence->tau[a], 1.f / rhoA);
+            if (aFluid) turb.taOverRho = scaled(turbulence->tau[a], self.invRho);
         // Boundary particles gather from fluid only (dynamic boundaries); fluid gathers from both.
         visitNeighbourRows(cells.grid(), pa, aFluid, bs, fs, [&](uint32_t b0, uint32_t b1, bool bound, Vec3d shift) {
             const Vec3d pas = pa - shift;  // a's image seen from this range
@@ -63,7 +63,7 @@ ForceStats computeForcesCpu(const In& in, const TaitEos& eos, const ParticleStat
             };
             if (!aFluid)
                 loop([&](uint32_t b, Vec3f dr, float r2) { in.boundaryFrom(dr, r2, va - s.vel[b], massFluid, sum); });
-            else if (bound)
+            else if (bound)  // one copy of the pair physics per side: the host compiler specialises each (2-3% here)
                 loop([&](uint32_t b, Vec3f dr, float r2) {
                     const Vec3f dv = va - s.vel[b];
                     const PairFactors f = in.fluidFrom(dr, r2, dv, self, s.rho[b], press[b], massBound, true, sum);

@@ -11,6 +11,9 @@ COAST_HD float cellGap(float o, int d, float s) {
     return g > 0.f ? g : 0.f;
 }
 
+// Index of the periodic image or copy (ix, iy, iz), each -1, 0 or 1, among the 27; 13 is the domain itself.
+COAST_HD int imageIndex(int ix, int iy, int iz) { return (ix + 1) + 3 * (iy + 1) + 9 * (iz + 1); }
+
 // Where a particle sits in the grid, from which the cell rows its support reaches are enumerated. Row
 // (dz, dy) has up to three segments: part 0, its cells inside the domain, and across a periodic x side
 // part 1 (cells wrapped in from the high side, for x < 0) and part 2 (from the low side). Both traversals
@@ -101,7 +104,7 @@ COAST_HD void forEachRowSegment(const CellGrid& g, const RowSegments& rows, bool
 
 // Periodic copies shifted by increments do not line up with the cells: the neighbours whose image b + T is near p
 // are searched around q = p - T, for each copy T of the domain. Calls use(q, T, copy, reachable) for each, with
-// copy = (ix + 1) + 3 (iy + 1) + 9 (iz + 1) and reachable false where that copy lies beyond the support.
+// copy = imageIndex(ix, iy, iz) and reachable false where that copy lies beyond the support.
 template <class Use>
 COAST_HD void forEachShiftedCopy(const CellGrid& g, const Vec3d& p, Use&& use) {
     const double reach2 = g.support * g.support;
@@ -114,7 +117,7 @@ COAST_HD void forEachShiftedCopy(const CellGrid& g, const Vec3d& p, Use&& use) {
                 const Vec3d q = p - t;
                 const double ex = out(q.x, g.min.x, hi.x), ey = g.twoD ? 0.0 : out(q.y, g.min.y, hi.y),
                              ez = out(q.z, g.min.z, hi.z);
-                use(q, t, (ix + 1) + 3 * (iy + 1) + 9 * (iz + 1), ex * ex + ey * ey + ez * ez < reach2);
+                use(q, t, imageIndex(ix, iy, iz), ex * ex + ey * ey + ez * ez < reach2);
             }
 }
 
