@@ -53,13 +53,23 @@ TEST(SphKernel, IntegratesToOne) {
     }
 }
 
+// n random positions in a flat slab (x, y in [-1, 2], z in [-0.3, 0.6]) and every `step`-th of them as members.
+struct RandomSlab {
+    std::vector<double> pos;
+    std::vector<uint32_t> members;
+};
+RandomSlab randomSlab(std::mt19937& g, int n, uint32_t step) {
+    std::uniform_real_distribution<double> u(-1, 2);
+    RandomSlab s;
+    for (int i = 0; i < n; ++i) s.pos.insert(s.pos.end(), {u(g), u(g), u(g) * 0.3});
+    for (uint32_t i = 0; i < uint32_t(n); i += step) s.members.push_back(i);
+    return s;
+}
+
 TEST(CellGrid, FindsExactlyThePairsWithinTheRadius) {
     std::mt19937 g(7);
     std::uniform_real_distribution<double> u(-1, 2);
-    std::vector<double> pos;
-    for (int i = 0; i < 3000; ++i) pos.insert(pos.end(), {u(g), u(g), u(g) * 0.3});
-    std::vector<uint32_t> members;
-    for (uint32_t i = 0; i < 3000; i += 2) members.push_back(i);  // only half are binned
+    const auto [pos, members] = randomSlab(g, 3000, 2);  // only half are binned
     CellGrid grid;
     const double r = 0.17;
     grid.build(pos, members, r);
@@ -79,10 +89,7 @@ TEST(CellGrid, FindsExactlyThePairsWithinTheRadius) {
 TEST(CellGrid, AReachBinsFewerParticlesAndFindsTheSameInTheSameOrder) {
     std::mt19937 g(11);
     std::uniform_real_distribution<double> u(-1, 2);
-    std::vector<double> pos;
-    for (int i = 0; i < 6000; ++i) pos.insert(pos.end(), {u(g), u(g), u(g) * 0.3});
-    std::vector<uint32_t> members;
-    for (uint32_t i = 0; i < 6000; i += 3) members.push_back(i);
+    const auto [pos, members] = randomSlab(g, 6000, 3);
     const double r = 0.13;
     std::vector<std::array<double, 3>> queries;
     for (int t = 0; t < 40; ++t) queries.push_back({u(g), u(g), u(g) * 0.3});
