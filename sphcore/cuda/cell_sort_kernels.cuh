@@ -10,14 +10,40 @@
 namespace coast::sph {
 namespace {  // internal linkage: included by gpu_backend.cu only
 
-__global__ void cellKeys(CellGrid g, const Vec3d* pos, uint32_t n, uint32_t nb, uint32_t* key, uint32_t* index) {
+// What the run excludes (see Simulation::excludeParticles, whose tests these mirror): fluid that left the domain
+// or the density range, or is not finite, and boundary particles whose density is broken (the run then stops).
+struct ExclusionLimits {
+    Vec3d lo, hi;
+    float rhoMin, rhoMax;
+};
+
+__device__ bool excluded(const ExclusionLimits& l, const Vec3d& p, float r, bool boundary) {
+    if (boundary) return !isfinite(r) || r > l.rhoMax;
+    return !isfinite(p.x) || !isfinite(p.y) || !isfinite(p.z) || !isfinite(r) || p.x < l.lo.x || p.x > l.hi.x ||
+           p.y < l.lo.y || p.y > l.hi.y || p.z < l.lo.z || p.z > l.hi.z || r < l.rhoMin || r > l.rhoMax;
+}
+
+// With `flagged`, the exclusion check of the step that just ended rides on the sort: fluid to exclude gets the
+// key past every cell (sorted last, in no cell's range, so no neighbour sees it) and is counted, as is a broken
+// boundary particle.
+__global__ void cellKeys(CellGrid g, const Vec3d* pos, const float* rho, uint32_t n, uint32_t nb, uint32_t* key,
+                         uint32_t* index, ExclusionLimits limits, uint32_t* flagged) {
     uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= n) return;
-    int cx, cy, cz;
-    g.cellCoords(pos[i], cx, cy, cz);
-    // Boundary keys first: the sort keeps boundaries in [0, nb) and fluid after them.
-    key[i] = uint32_t(g.cellIndex(cx, cy, cz)) + (i >= nb ? uint32_t(g.cellCount()) : 0u);
+    const Vec3d p = pos[i];
+    const uint32_t nc = uint32_t(g.cellCount());
     index[i] = i;
+    if (flagged && excluded(limits, p, rho[i], i < nb)) {
+        atomicAdd(flagged, 1u);
+        if (i >= nb) {
+            key[i] = 2 * nc;
+            return;
+        }
+    }
+    int cx, cy, cz;
+    g.cellCoords(p, cx, cy, cz);
+    // Boundary keys first: the sort keeps boundaries in [0, nb) and fluid after them.
+    key[i] = uint32_t(g.cellIndex(cx, cy, cz)) + (i >= nb ? nc : 0u);
 }
 
 // start[k] = first sorted position whose key is >= k, for k in [0, 2 nc]. Each block first bounds the positions of

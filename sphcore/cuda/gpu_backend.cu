@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +19,7 @@
 #include "block_reduce.cuh"
 #include "cell_sort_kernels.cuh"
 #include "neighbour_kernels.cuh"
+#include "phase_timer.h"
 #include "step_kernels.cuh"
 
 namespace coast::sph {
@@ -67,7 +69,7 @@ public:
         key_.alloc(cap); keyAlt_.alloc(cap); index_.alloc(cap); indexAlt_.alloc(cap);
         nkeys_ = uint32_t(2 * grid_.cellCount());
         start_.alloc(nkeys_ + 1);
-        stats_.alloc(4);
+        stats_.alloc(kStatWords);
         posRho_.alloc(cap);
         velPress_.alloc(cap);
         if (c.visco == ViscoKind::LaminarSps) {
@@ -130,32 +132,32 @@ public:
     }
 
     ForceStats computeForces() override {
-        sortByCell();
-        CK(cudaMemsetAsync(stats_.p, 0, 3 * sizeof(float)));
-        launchInteract();
-        const float* st = readBack(stats_.p, 3);
-        maxVel2Fluid_ = st[2];
-        return {double(st[0]), double(st[1])};
+        phases_.stepStart("step start");
+        const bool flag = deferredFlag_;
+        deferredFlag_ = false;
+        return evaluateForces(flag);
     }
 
     double maxSpeed(bool all) override {
         if (!all) return std::sqrt(double(maxVel2Fluid_));  // found by the interaction kernel
         uint32_t from = 0;
-        CK(cudaMemsetAsync(stats_.p + 3, 0, sizeof(float)));
-        if (n_ > from) maxSpeedKernel<<<blocks(n_ - from), kBlock>>>(vel_.p, from, n_, stats_.p + 3);
+        CK(cudaMemsetAsync(stats_.p + kSpeedWord, 0, sizeof(float)));
+        if (n_ > from) maxSpeedKernel<<<blocks(n_ - from), kBlock>>>(vel_.p, from, n_, stats_.p + kSpeedWord);
         CK_LAUNCH("maxSpeed");
-        return std::sqrt(double(readBack(stats_.p + 3, 1)[0]));
+        return std::sqrt(double(readBack(stats_.p + kSpeedWord, 1)[0]));
     }
 
     void verlet(double dt, bool euler) override {
+        phases_.mark("verlet");
         verletKernel<<<blocks(n_), kBlock>>>(stepArrays(), dt, euler);
         CK_LAUNCH("verlet");
+        phases_.mark("verlet done");
     }
 
     void symplectic(double dt) override {
         symplecticPredictKernel<<<blocks(n_), kBlock>>>(stepArrays(), dt);
         CK_LAUNCH("symplecticPredict");
-        computeForces();
+        evaluateForces(false);
         symplecticCorrectKernel<<<blocks(n_), kBlock>>>(stepArrays(), dt);
         CK_LAUNCH("symplecticCorrect");
     }
@@ -163,7 +165,7 @@ public:
     void refreshTurbulence() override { freshStress_ = true; }
 
     void shepard() override {
-        sortByCell();
+        sortByCell(nullptr);
         withPeriodicCopies([&](auto copies) {
             shepardKernel<decltype(in_.kernel), decltype(copies)::value><<<blocks(n_), kBlock>>>(
                 in_.kernel, in_.support2, view(), rhoAlt_.p);  // free until the next sort
@@ -180,23 +182,54 @@ public:
             motion_.p = nullptr;
             motion_.alloc(steps.size());
         }
+        phases_.mark("motion");
         CK(cudaMemcpy(motion_.p, steps.data(), sizeof(RigidMotionStep) * steps.size(), cudaMemcpyHostToDevice));
         moveKernel<<<blocks(nb_), kBlock>>>(motion_.p, int(steps.size()), idp_.p, pos_.p, vel_.p, nb_);
         CK_LAUNCH("move");
     }
 
-    bool flagExclusions() override {
+    bool flagExclusions(bool deferrable) override {
+        if (deferrable) {
+            deferredFlag_ = true;  // the next step's cell sort checks, and its one synchronisation reports
+            return false;
+        }
+        phases_.mark("flag");
         CK(cudaMemsetAsync(count_.p, 0, sizeof(uint32_t)));
-        ExclusionLimits l{{c_.mapMin[0], c_.mapMin[1], c_.mapMin[2]}, {c_.mapMax[0], c_.mapMax[1], c_.mapMax[2]},
-                          float(c_.rhoOutMin), float(c_.rhoOutMax)};
-        flagKernel<<<blocks(n_), kBlock>>>(pos_.p, rho_.p, nb_, n_, l, count_.p);
+        flagKernel<<<blocks(n_), kBlock>>>(pos_.p, rho_.p, nb_, n_, exclusionLimits(), count_.p);
         CK_LAUNCH("flag");
         const uint32_t cnt = readBack(count_.p, 1)[0];
+        phases_.mark("flag read");
         if (cnt) toHost();
         return cnt > 0;
     }
 
 private:
+    // With `flag`, the sort also makes the exclusion check of the step before (see cellKeys); what it found
+    // comes back with the time-step maxima. The evaluation is then to be made again after the exclusion.
+    ForceStats evaluateForces(bool flag) {
+        CK(cudaMemsetAsync(stats_.p, 0, kStatWords * sizeof(float)));
+        auto* flagged = reinterpret_cast<uint32_t*>(stats_.p + kFlaggedWord);
+        sortByCell(flag ? flagged : nullptr);
+        phases_.mark("sorted");
+        launchInteract();
+        phases_.mark("interacted");
+        const float* st = readBack(stats_.p, kFlaggedWord + 1);
+        maxVel2Fluid_ = st[2];
+        ForceStats r{double(st[0]), double(st[1])};
+        uint32_t found = 0;
+        std::memcpy(&found, st + kFlaggedWord, sizeof(found));
+        if (found) {
+            toHost();
+            r.exclusionsPending = true;
+        }
+        return r;
+    }
+
+    ExclusionLimits exclusionLimits() const {
+        return {{c_.mapMin[0], c_.mapMin[1], c_.mapMin[2]}, {c_.mapMax[0], c_.mapMax[1], c_.mapMax[2]},
+                float(c_.rhoOutMin), float(c_.rhoOutMax)};
+    }
+
     // The step's few scalars come back through pinned memory: one DMA, no staging copy, at each of the two
     // synchronisations of a step.
     template <class T> const T* readBack(const T* device, size_t count) {
@@ -266,15 +299,19 @@ private:
         });
     }
 
-    // Radix sort of (cell key, index), then every array gathered into the sorted order and packed for the loop.
-    void sortByCell() {
-        cellKeys<<<blocks(n_), kBlock>>>(grid_, pos_.p, n_, nb_, key_.p, index_.p);
+    // Radix sort of (cell key, index), then every array gathered into the sorted order and packed for the loop;
+    // with `flagged`, the exclusion check is made on the way (see cellKeys).
+    void sortByCell(uint32_t* flagged) {
+        cellKeys<<<blocks(n_), kBlock>>>(grid_, pos_.p, rho_.p, n_, nb_, key_.p, index_.p, exclusionLimits(), flagged);
         CK_LAUNCH("cellKeys");
+        phases_.mark("keys");
         size_t tmp = sortTemp_.n;
         CK(cub::DeviceRadixSort::SortPairs(sortTemp_.p, tmp, key_.p, keyAlt_.p, index_.p, indexAlt_.p, int(n_), 0,
                                            sortBits_));
+        phases_.mark("radix sort");
         cellStarts<<<blocks(nkeys_ + 1), kBlock>>>(keyAlt_.p, n_, nkeys_, start_.p);
         CK_LAUNCH("cellStarts");
+        phases_.mark("cell starts");
         gatherAndPack<<<blocks(n_), kBlock>>>(SortGather{
             indexAlt_.p, n_, idp_.p, idpAlt_.p, pos_.p, posAlt_.p, symplectic_ ? posPre_.p : nullptr, posPreAlt_.p,
             vel_.p, velAlt_.p, velPre_.p, velPreAlt_.p, rho_.p, rhoAlt_.p, rhoPre_.p, rhoPreAlt_.p, posRho_.p,
@@ -310,9 +347,14 @@ private:
     bool freshStress_ = true;
     DeviceBuffer<float4> posRho_, velPress_;
     float maxVel2Fluid_ = 0;
-    static constexpr size_t kPinnedBytes = 16;  // the four floats of stats_ at most
+    // stats_: the three maxima of the force pass, the maximum speed of all particles, and the count of the
+    // deferred exclusion check (a uint32).
+    static constexpr int kSpeedWord = 3, kFlaggedWord = 4, kStatWords = 5;
+    static constexpr size_t kPinnedBytes = kStatWords * sizeof(float);
+    bool deferredFlag_ = false;
     void* pinned_ = nullptr;
     std::optional<SpsTurbulence> sps_;
+    PhaseTimer phases_;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "../physics/time_integration.h"
 #include "../solver/cell_grid.h"
 #include "block_reduce.cuh"
+#include "cell_sort_kernels.cuh"
 
 namespace coast::sph {
 namespace {  // internal linkage: included by gpu_backend.cu only
@@ -74,24 +75,9 @@ __global__ void moveKernel(const RigidMotionStep* steps, int nsteps, const uint3
         if (id >= steps[k].idBegin && id < steps[k].idEnd) applyRigidStep(steps[k], pos[i], vel[i]);
 }
 
-struct ExclusionLimits {
-    Vec3d lo, hi;
-    float rhoMin, rhoMax;
-};
-
 __global__ void flagKernel(const Vec3d* pos, const float* rho, uint32_t nb, uint32_t n, ExclusionLimits l, uint32_t* count) {
     uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i >= n) return;
-    float r = rho[i];
-    bool bad;
-    if (i < nb) {
-        bad = !isfinite(r) || r > l.rhoMax;
-    } else {
-        Vec3d p = pos[i];
-        bad = !isfinite(p.x) || !isfinite(p.y) || !isfinite(p.z) || !isfinite(r) || p.x < l.lo.x || p.x > l.hi.x ||
-              p.y < l.lo.y || p.y > l.hi.y || p.z < l.lo.z || p.z > l.hi.z || r < l.rhoMin || r > l.rhoMax;
-    }
-    if (bad) atomicAdd(count, 1u);
+    if (i < n && excluded(l, pos[i], rho[i], i < nb)) atomicAdd(count, 1u);
 }
 
 }  // namespace

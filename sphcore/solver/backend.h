@@ -26,8 +26,10 @@ public:
     // Imposed motion of moving boundary blocks over one step (positions and velocities).
     virtual void moveBoundaries(const std::vector<RigidMotionStep>& steps) = 0;
     // True when some particle leaves the domain, leaves the density range or is broken: the host state is
-    // then made current so the run can exclude or report it.
-    virtual bool flagExclusions() = 0;
+    // then made current so the run can exclude or report it. Where `deferrable`, a backend may leave the check to
+    // the next computeForces, which then reports what it found in ForceStats::exclusionsPending (the GPU does:
+    // the check rides on the cell sort, with no synchronisation of its own).
+    virtual bool flagExclusions(bool deferrable) = 0;
     virtual void toHost() = 0;
     // Makes current on the host what a Part file holds (idp, pos, vel, rho); the rest may stay stale.
     virtual void toHostForOutput() { toHost(); }

@@ -20,7 +20,7 @@ public:
     void shepard() override;
     void refreshTurbulence() override { eval_->refreshTurbulence(); }
     void moveBoundaries(const std::vector<RigidMotionStep>& steps) override;
-    bool flagExclusions() override { return true; }  // the host check is cheap
+    bool flagExclusions(bool) override { return true; }  // the host check is cheap: never deferred
     void toHost() override {}
     void fromHost() override {}
     size_t bytesPerParticle() const override;

@@ -14,6 +14,9 @@ namespace coast::sph {
 struct ForceStats {
     double maxAce = 0;     // over fluid, gravity excluded
     double maxViscDt = 0;  // over interacting pairs
+    // A check for exclusions left to this evaluation found some (see Backend::flagExclusions): the host state is
+    // current, and the forces must be evaluated again once they are excluded.
+    bool exclusionsPending = false;
 };
 
 // Laminar+SPS in the force pass: every particle's stress T = tau/rho from the previous evaluation, in the

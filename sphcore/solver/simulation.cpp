@@ -154,9 +154,25 @@ RunSummary Simulation::run() {
     TimeStepLimits lim{c_.h, c_.cs0, c_.cfl, c_.dtMin};
     const double simStart = time_;
     auto loopStart = clock::now();
+    // Particles out are excluded where they are found; the stresses of laminar+SPS are then formed afresh, so
+    // that both backends agree whether the check ran at the end of a step or at the next evaluation.
+    auto exclude = [&] {
+        const size_t before = s_.n;
+        excludeParticles(time_);
+        if (s_.n != before) {
+            backend_->fromHost();
+            backend_->refreshTurbulence();
+        }
+        return s_.n != before;
+    };
     try {
         while (time_ < c_.timeMax - 1e-12) {
             ForceStats st = backend_->computeForces();
+            if (st.exclusionsPending) {
+                if (!exclude())
+                    throw std::runtime_error("internal error: the backend flagged particles that the exclusion check keeps");
+                st = backend_->computeForces();
+            }
             double vmax = backend_->maxSpeed(c_.dtAllParticles);
             double dt = c_.dtFixed > 0 ? c_.dtFixed : variableTimeStep(lim, st.maxAce, vmax, st.maxViscDt);
             if (dt <= c_.dtMin && c_.dtFixed <= 0) ++dtClamped;
@@ -179,12 +195,10 @@ RunSummary Simulation::run() {
             dtLo = std::min(dtLo, dt);
             dtHi = std::max(dtHi, dt);
             if (c_.shepardSteps > 0 && stepCount_ % uint64_t(c_.shepardSteps) == 0) backend_->shepard();
-            if (backend_->flagExclusions()) {
-                size_t before = s_.n;
-                excludeParticles(time_);
-                if (s_.n != before) backend_->fromHost();
-            }
-            if (time_ >= nextOut - 1e-12 || time_ >= c_.timeMax - 1e-12) {
+            // A Part file must not hold particles out: before an output the check is made now.
+            const bool outputDue = time_ >= nextOut - 1e-12 || time_ >= c_.timeMax - 1e-12;
+            if (backend_->flagExclusions(!outputDue)) exclude();
+            if (outputDue) {
                 ++part;
                 double wall = std::chrono::duration<double>(clock::now() - t0).count();
                 uint32_t nout = writer_->excludedSinceLastPart();

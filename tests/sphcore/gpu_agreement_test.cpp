@@ -204,3 +204,36 @@ TEST(GpuAgreement, StillTankHundredSteps) {
     std::printf("still tank, 100 steps: largest CPU-GPU position difference %.3e m = %.3e dp\n", worst, worst / dp);
     EXPECT_LT(worst, 1e-4 * dp);
 }
+
+TEST(GpuAgreement, FluidSpillingOffABedIsExcludedAlike) {
+    // A 2-D column collapsing on a bed with no side walls: the fluid runs off both edges and leaves the domain,
+    // so particles are excluded nearly every step between 0.1 and 0.4 s. The GPU makes the check of most steps
+    // in the next step's cell sort (the check of an output step is made at once); the CPU at the end of each
+    // step. Both must exclude at the same instants and keep the same fluid.
+    REQUIRE_GPU();
+    const double dp = 0.01;
+    test::BoxCase c(dp, true);
+    c.bottomWall({0, 0, 0}, {0.8, 0, 0}, 2);
+    c.fluidBlock({0.25, 0, dp}, {0.55, 0, 0.2});
+    parameters(c, "0.4", "0.1");
+    std::string dir = test::scratchDir("gpu_spill").string();
+    std::string base = c.write(dir, "Spill");
+    RunSummary a = run(base, dir + "/cpu", false);
+    RunSummary b = run(base, dir + "/gpu", true);
+    ASSERT_FALSE(a.unstable) << a.stopReason;
+    ASSERT_FALSE(b.unstable) << b.stopReason;
+    const double mass = 1000 * dp * dp;
+    FlowMetrics ma = flowMetrics(dir + "/cpu/data/" + partFileName(a.parts - 1), mass);
+    FlowMetrics mb = flowMetrics(dir + "/gpu/data/" + partFileName(b.parts - 1), mass);
+    const double dk = std::fabs(mb.kinetic - ma.kinetic) / ma.kinetic;
+    std::printf("spill at t=%.4f/%.4f: excluded %zu vs %zu of %zu fluid, kinetic %.5f vs %.5f (%.3f%%), steps %llu vs %llu\n",
+                ma.time, mb.time, a.excluded, b.excluded, c.fluidCount(), ma.kinetic, mb.kinetic, 100 * dk,
+                (unsigned long long)a.steps, (unsigned long long)b.steps);
+    EXPECT_GT(a.excluded, c.fluidCount() / 10);  // the exclusion path is exercised
+    // Exclusion at the edges is where the two runs' last-digit differences show first: a few particles may
+    // leave a step apart, so a handful of them is allowed either way.
+    EXPECT_LE(std::abs(double(a.excluded) - double(b.excluded)), std::max(3.0, 0.01 * double(a.excluded)));
+    EXPECT_EQ(size_t(ma.fluid), c.fluidCount() - a.excluded);
+    EXPECT_EQ(size_t(mb.fluid), c.fluidCount() - b.excluded);
+    EXPECT_LT(dk, 0.01);
+}
