@@ -44,6 +44,39 @@ constexpr int kImageBits = 27;     // a hit is its neighbour's index, with the i
 constexpr uint32_t kIndexMask = (1u << kImageBits) - 1;
 using HitBuffer = uint32_t[kHitCapacity][kBlock];
 
+#ifndef COAST_GPU_COLUMN
+#define COAST_GPU_COLUMN 2
+#endif
+// One lane's column of the hit buffer, hit k at k * kBlock words from the lane's first. The column's shared
+// address is formed once and held in a register: written as hits[k][t], ptxas rebuilt it from the CTA's
+// cluster rank (S2R SR_CgaCtaId and three more instructions) at every candidate of the filter loop.
+struct HitColumn {
+#if COAST_GPU_COLUMN == 2
+    uint32_t base;
+    __device__ explicit HitColumn(HitBuffer& hits) : base(uint32_t(__cvta_generic_to_shared(&hits[0][threadIdx.x]))) {
+        asm volatile("" : "+r"(base));  // opaque to ptxas, so it is kept rather than rebuilt
+    }
+    __device__ void put(int k, uint32_t v) const {
+        asm volatile("st.shared.u32 [%0], %1;" ::"r"(base + uint32_t(k) * (kBlock * 4)), "r"(v));
+    }
+    __device__ uint32_t get(int k) const {
+        uint32_t v;
+        asm volatile("ld.shared.u32 %0, [%1];" : "=r"(v) : "r"(base + uint32_t(k) * (kBlock * 4)));
+        return v;
+    }
+#elif COAST_GPU_COLUMN == 1
+    uint32_t* col;
+    __device__ explicit HitColumn(HitBuffer& hits) : col(&hits[0][threadIdx.x]) {}
+    __device__ void put(int k, uint32_t v) const { col[k * kBlock] = v; }
+    __device__ uint32_t get(int k) const { return col[k * kBlock]; }
+#else
+    HitBuffer& h;
+    __device__ explicit HitColumn(HitBuffer& hits) : h(hits) {}
+    __device__ void put(int k, uint32_t v) const { h[k][threadIdx.x] = v; }
+    __device__ uint32_t get(int k) const { return h[k][threadIdx.x]; }
+#endif
+};
+
 // Calls pair(b, posRho[b], dr, r2, bIsBoundary) for every neighbour b of particle a within the support. The 32
 // lanes of a warp walk the same sequence of cell rows (a row the support misses is empty for that lane), filter
 // candidates into their own columns of `hits`, and evaluate the hits together once any lane's column is
@@ -53,11 +86,12 @@ template <Images kImages, class Pair>
 __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__ posRho, bool active, const Vec3d& p,
                                  float4 pa4, bool withBoundary, float support2, const ImageShifts& shifts,
                                  HitBuffer& hits, Pair&& pair) {
-    const uint32_t nc = uint32_t(v.grid.cellCount()), t = threadIdx.x;
+    const uint32_t nc = uint32_t(v.grid.cellCount());
+    const HitColumn column(hits);
     int count = 0;
     auto flush = [&]() {
         for (int k = 0; k < count; ++k) {
-            const uint32_t e = hits[k][t];
+            const uint32_t e = column.get(k);
             uint32_t b = e;
             float ax = pa4.x, ay = pa4.y, az = pa4.z;
             if constexpr (kImages != Images::None) {
@@ -82,7 +116,7 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
                 const float4 pb = posRho[b];
                 const float dx = ax - pb.x, dy = ay - pb.y, dz = az - pb.z;
                 const float r2 = dx * dx + dy * dy + dz * dz;
-                if (r2 < support2 && r2 >= 1e-18f) hits[count++][t] = b | tag;
+                if (r2 < support2 && r2 >= 1e-18f) column.put(count++, b | tag);
             }
         }
     };
