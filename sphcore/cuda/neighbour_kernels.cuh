@@ -44,14 +44,11 @@ constexpr int kImageBits = 27;     // a hit is its neighbour's index, with the i
 constexpr uint32_t kIndexMask = (1u << kImageBits) - 1;
 using HitBuffer = uint32_t[kHitCapacity][kBlock];
 
-#ifndef COAST_GPU_COLUMN
-#define COAST_GPU_COLUMN 2
-#endif
 // One lane's column of the hit buffer, hit k at k * kBlock words from the lane's first. The column's shared
 // address is formed once and held in a register: written as hits[k][t], ptxas rebuilt it from the CTA's
-// cluster rank (S2R SR_CgaCtaId and three more instructions) at every candidate of the filter loop.
+// cluster rank (S2R SR_CgaCtaId and three more instructions) at every candidate of the filter loop, and a plain
+// pointer to the column was rebuilt just the same (measured: no faster).
 struct HitColumn {
-#if COAST_GPU_COLUMN == 2
     uint32_t base;
     __device__ explicit HitColumn(HitBuffer& hits) : base(uint32_t(__cvta_generic_to_shared(&hits[0][threadIdx.x]))) {
         asm volatile("" : "+r"(base));  // opaque to ptxas, so it is kept rather than rebuilt
@@ -64,17 +61,6 @@ struct HitColumn {
         asm volatile("ld.shared.u32 %0, [%1];" : "=r"(v) : "r"(base + uint32_t(k) * (kBlock * 4)));
         return v;
     }
-#elif COAST_GPU_COLUMN == 1
-    uint32_t* col;
-    __device__ explicit HitColumn(HitBuffer& hits) : col(&hits[0][threadIdx.x]) {}
-    __device__ void put(int k, uint32_t v) const { col[k * kBlock] = v; }
-    __device__ uint32_t get(int k) const { return col[k * kBlock]; }
-#else
-    HitBuffer& h;
-    __device__ explicit HitColumn(HitBuffer& hits) : h(hits) {}
-    __device__ void put(int k, uint32_t v) const { h[k][threadIdx.x] = v; }
-    __device__ uint32_t get(int k) const { return h[k][threadIdx.x]; }
-#endif
 };
 
 // Calls pair(b, posRho[b], dr, r2, bIsBoundary) for every neighbour b of particle a within the support. The 32
