@@ -28,7 +28,10 @@ void CellGrid::build(const std::vector<double>& pos, const std::vector<uint32_t>
     const long nm = static_cast<long>(members.size());
     const uint32_t* mem = members.data();
     const double* xyz = pos.data();
-#pragma omp parallel
+    // Few members (a grid for gauges) run on this thread: waking the other, which the part reader may be
+    // holding, costs milliseconds.
+    const bool parallel = nm >= kParallelMembers;
+#pragma omp parallel if (parallel)
     {
         std::array<double, 3> l = lo, h = hi;
 #pragma omp for schedule(static) nowait
@@ -59,7 +62,7 @@ void CellGrid::build(const std::vector<double>& pos, const std::vector<uint32_t>
     uint32_t* cellOf = cellOfMember_.data();
     const double size = size_;
     const std::array<int64_t, 3> dims = dims_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel)
     for (long m = 0; m < nm; ++m) {
         const double* p = &xyz[3 * size_t(mem[m])];
         int64_t c[3];

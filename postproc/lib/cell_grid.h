@@ -15,6 +15,7 @@ struct QueryBox {
 // Particles binned into cubic cells of one kernel support, so a query visits 27 cells, never all pairs.
 class CellGrid {
 public:
+    static constexpr long kParallelMembers = 65536;  // below, a build runs on one thread
     // pos: 3·n coordinates; only the particles listed in `members` are binned. With `reach`, only those
     // in cells some query inside one of its boxes visits (the cells and their order are the same as
     // without it, so sums come out bit for bit the same); a query elsewhere throws std::logic_error.

@@ -1,7 +1,9 @@
 #include "measuretool_tool.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "coast/error.h"
 #include "coast/particle_files.h"
@@ -49,6 +51,25 @@ const char* kHelp =
     "  -savevtk <file>       writes <file>_NNNN.vtk per part with the points and the variables\n"
     "  -quiet                no progress lines\n"
     "  -h                    this help\n";
+
+// The bounding box of the query boxes, grown by `by` (and a little more, so rounding never drops a particle at
+// the edge of a support).
+QueryBox grownBounds(const std::vector<QueryBox>& boxes, double by) {
+    QueryBox b;
+    b.lo.fill(std::numeric_limits<double>::max());
+    b.hi.fill(std::numeric_limits<double>::lowest());
+    for (const QueryBox& q : boxes)
+        for (int k = 0; k < 3; ++k) {
+            b.lo[k] = std::min(b.lo[k], q.lo[k]);
+            b.hi[k] = std::max(b.hi[k], q.hi[k]);
+        }
+    const double grow = by * (1 + 1e-9) + 1e-12;
+    for (int k = 0; k < 3; ++k) {
+        b.lo[k] -= grow + std::fabs(b.lo[k]) * 1e-12;
+        b.hi[k] += grow + std::fabs(b.hi[k]) * 1e-12;
+    }
+    return b;
+}
 
 int run(const ToolOptions& opt) {
     opt.checkKnown({"h", "help", "dirdata", "filexml", "first", "last", "points", "pointsdef", "pointspos", "vars", "onlytype",
@@ -149,17 +170,25 @@ int run(const ToolOptions& opt) {
                                                                          " form another number of elevation columns");
             }
         }
-        filter.select(snap, blocks, members);
+        reach.clear();  // the points and, for the elevation's bisection, each column's whole height
+        for (const auto& p : points) reach.push_back({p, p});
+        for (const auto& c : columns) reach.push_back({{c.x, c.y, c.z.front()}, {c.x, c.y, c.z.back()}});
+        // Only the particles within a support of the reach's bounding box can enter a sum: with gauges that
+        // is a few thousand of millions, and the masses, the cells and the binning then cost next to nothing.
+        if (reach.empty()) {
+            filter.select(snap, blocks, members);
+        } else {
+            const QueryBox near = grownBounds(reach, kernel.support());
+            filter.within(near.lo, near.hi).select(snap, blocks, members);
+        }
         resizeLarge(mass, snap.size());
         BlockLookup lookup(blocks);
         for (uint32_t i : members)
             mass[i] = static_cast<float>(isBoundary(lookup.typeOf(snap.idp[i])) ? snap.info.massBound : snap.info.massFluid);
-        reach.clear();  // the points and, for the elevation's bisection, each column's whole height
-        for (const auto& p : points) reach.push_back({p, p});
-        for (const auto& c : columns) reach.push_back({{c.x, c.y, c.z.front()}, {c.x, c.y, c.z.back()}});
         interp.setParticles(snap, members, mass, &reach);  // bins only the particles near them
         const long np = static_cast<long>(points.size());
-#pragma omp parallel for schedule(dynamic, 64)
+        // A few gauges are measured on this thread (see CellGrid::kParallelMembers).
+#pragma omp parallel for schedule(dynamic, 64) if (np >= 256)
         for (long i = 0; i < np; ++i) values[i] = interp.values(points[i]);
         PointCloud cloud;
         for (size_t t = 0; t < tables.size(); ++t) {
@@ -172,7 +201,7 @@ int run(const ToolOptions& opt) {
         if (elevation) {
             std::vector<float> row(columns.size());
             const long nc = static_cast<long>(columns.size());
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (nc >= 16)
             for (long c = 0; c < nc; ++c) row[c] = static_cast<float>(waterElevation(interp, columns[c], threshold, set.dummy));
             elevTable.addPart(snap.cpart, snap.time, row);
         }

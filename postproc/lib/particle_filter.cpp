@@ -1,5 +1,7 @@
 #include "particle_filter.h"
 
+#include <algorithm>
+
 #include "large_buffer.h"
 #include "tool_options.h"
 
@@ -22,6 +24,16 @@ void ParticleFilter::setBox(const std::array<double, 3>& min, const std::array<d
     hasBox_ = true;
     min_ = min;
     max_ = max;
+}
+
+ParticleFilter ParticleFilter::within(const std::array<double, 3>& min, const std::array<double, 3>& max) const {
+    ParticleFilter f = *this;
+    for (int k = 0; k < 3; ++k) {
+        f.min_[k] = hasBox_ ? std::max(min_[k], min[k]) : min[k];
+        f.max_[k] = hasBox_ ? std::min(max_[k], max[k]) : max[k];
+    }
+    f.hasBox_ = true;
+    return f;
 }
 
 void ParticleFilter::select(const PartSnapshot& s, const CaseBlocks& blocks, std::vector<uint32_t>& keep) const {

@@ -17,6 +17,8 @@ public:
     void setTypes(const std::string& onlyType);
     void setMks(std::set<uint32_t> mks) { mks_ = std::move(mks); }
     void setBox(const std::array<double, 3>& min, const std::array<double, 3>& max);
+    // The same filter, keeping besides only the particles inside [min, max] (within any box already set).
+    ParticleFilter within(const std::array<double, 3>& min, const std::array<double, 3>& max) const;
     bool usesMk() const { return mks_.has_value(); }
 
     // Indices into the snapshot of the particles kept, in file order.

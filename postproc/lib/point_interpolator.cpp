@@ -17,7 +17,7 @@ void PointInterpolator::setParticles(const PartSnapshot& snap, const std::vector
     if (set_.pressure) {  // of the binned particles only: no query reads another's
         resizeLarge(press_, snap.size());
         const long nb = static_cast<long>(grid_.binned());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nb >= CellGrid::kParallelMembers)
         for (long s = 0; s < nb; ++s) {
             const uint32_t i = grid_.particleAt(static_cast<uint32_t>(s));
             press_[i] = eos.pressure(snap.rhop[i]);

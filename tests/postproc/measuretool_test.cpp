@@ -7,6 +7,7 @@
 
 #include "legacy_vtk_parse.h"
 #include "measuretool_tool.h"
+#include "point_interpolator.h"
 #include "synthetic_data.h"
 #include "test_support.h"
 
@@ -158,6 +159,48 @@ TEST(MeasureTool, ElevationOfStillWater) {
         for (size_t k = 2; k < 5; ++k) EXPECT_NEAR(std::stod(c[k]), 0.21, dp / 4) << lines[r];
     }
     EXPECT_EQ(fileCount(out / "res"), 1u);  // -vars:-all: elevation only
+}
+
+TEST(MeasureTool, GaugesSeeEveryParticleWithinTheirSupport) {
+    // measuretool reads only the particles within one support of its points' bounding box. Each gauge must get
+    // what an interpolation over every particle gives: inside, at a corner of that box by the fluid's edge, and
+    // just above the free surface (kernel sum below 1).
+    fs::path out = test::scratchDir("measure_near");
+    const double dp = 0.02;
+    test::SyntheticParticles p;
+    test::addLattice(p, dp, 0, 0.4, 0, 0.4, 0, 0.2, [](double x, double y, double z) {
+        return std::array<float, 3>{float(std::sin(7 * x) + y), float(z * z - x), float(5 * x * y)};
+    });
+    test::writeSyntheticPart(out / "data", 0, 0.0, dp, false, p);
+    const std::vector<std::array<double, 3>> pts{{0.13, 0.21, 0.05}, {0.395, 0.01, 0.19}, {0.2, 0.2, 0.215}};
+    ASSERT_EQ(runMeasureTool({"-dirdata", (out / "data").string(),
+                              "-pointsdef:pt=0.13:0.21:0.05,pt=0.395:0.01:0.19,pt=0.2:0.2:0.215",
+                              "-vars:-all,+vel,+kcorr", "-kcusedummy:0", "-savecsv", (out / "res" / "g").string(),
+                              "-quiet"}),
+              0);
+    PartSnapshot snap;
+    readSnapshot((out / "data" / "Part_0000.bi4").string(), snap);
+    std::vector<uint32_t> all(snap.size());
+    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    std::vector<float> mass(snap.size(), static_cast<float>(snap.info.massFluid));
+    InterpolationSettings set;
+    set.useDummy = false;
+    set.pressure = false;
+    PointInterpolator every(SphKernel(KernelKind::Wendland, snap.info.h, false), set);
+    every.setParticles(snap, all, mass);  // no reach: every particle binned
+    auto vel = cells(csvLines(out / "res" / "g_Vel.csv")[4]);
+    auto kc = cells(csvLines(out / "res" / "g_Kcorr.csv")[4]);
+    ASSERT_EQ(vel.size(), 2u + 9);
+    ASSERT_EQ(kc.size(), 2u + 3);
+    for (size_t i = 0; i < pts.size(); ++i) {
+        const PointValues v = every.values(pts[i]);
+        SCOPED_TRACE("point " + std::to_string(i));
+        EXPECT_GT(v.kernelSum, 0.1);
+        EXPECT_NEAR(std::stod(kc[2 + i]), v.kernelSum, 1e-5 * v.kernelSum);
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(std::stod(vel[2 + 3 * i + k]), v.vel[k], 1e-5 * (std::fabs(v.vel[k]) + 1e-3));
+    }
+    EXPECT_LT(every.values(pts[2]).kernelSum, 0.9);  // the point above the surface sees a partial kernel
 }
 
 TEST(MeasureToolBadInput, ErrorsAreClearAndLeaveNoOutput) {
