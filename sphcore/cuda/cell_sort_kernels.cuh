@@ -3,25 +3,13 @@
 #include <cuda_runtime.h>
 #include <cstdint>
 
+#include "../physics/exclusion_rule.h"
 #include "../physics/tait_eos.h"
 #include "../physics/vec3.h"
 #include "../solver/cell_grid.h"
 
 namespace coast::sph {
 namespace {  // internal linkage: included by gpu_backend.cu only
-
-// What the run excludes (see Simulation::excludeParticles, whose tests these mirror): fluid that left the domain
-// or the density range, or is not finite, and boundary particles whose density is broken (the run then stops).
-struct ExclusionLimits {
-    Vec3d lo, hi;
-    float rhoMin, rhoMax;
-};
-
-__device__ bool excluded(const ExclusionLimits& l, const Vec3d& p, float r, bool boundary) {
-    if (boundary) return !isfinite(r) || r > l.rhoMax;
-    return !isfinite(p.x) || !isfinite(p.y) || !isfinite(p.z) || !isfinite(r) || p.x < l.lo.x || p.x > l.hi.x ||
-           p.y < l.lo.y || p.y > l.hi.y || p.z < l.lo.z || p.z > l.hi.z || r < l.rhoMin || r > l.rhoMax;
-}
 
 // With `flagged`, the exclusion check of the step that just ended rides on the sort: fluid to exclude gets the
 // key past every cell (sorted last, in no cell's range, so no neighbour sees it) and is counted, as is a broken
@@ -33,7 +21,7 @@ __global__ void cellKeys(CellGrid g, const Vec3d* pos, const float* rho, uint32_
     const Vec3d p = pos[i];
     const uint32_t nc = uint32_t(g.cellCount());
     index[i] = i;
-    if (flagged && excluded(limits, p, rho[i], i < nb)) {
+    if (flagged && exclusionOf(limits, p, rho[i], i < nb) != Exclusion::Kept) {
         atomicAdd(flagged, 1u);
         if (i >= nb) {
             key[i] = 2 * nc;

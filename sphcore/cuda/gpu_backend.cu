@@ -195,7 +195,7 @@ public:
         }
         phases_.mark("flag");
         CK(cudaMemsetAsync(count_.p, 0, sizeof(uint32_t)));
-        flagKernel<<<blocks(n_), kBlock>>>(pos_.p, rho_.p, nb_, n_, exclusionLimits(), count_.p);
+        flagKernel<<<blocks(n_), kBlock>>>(pos_.p, rho_.p, nb_, n_, exclusionLimits(c_), count_.p);
         CK_LAUNCH("flag");
         const uint32_t cnt = readBack(count_.p, 1)[0];
         phases_.mark("flag read");
@@ -225,10 +225,6 @@ private:
         return r;
     }
 
-    ExclusionLimits exclusionLimits() const {
-        return {{c_.mapMin[0], c_.mapMin[1], c_.mapMin[2]}, {c_.mapMax[0], c_.mapMax[1], c_.mapMax[2]},
-                float(c_.rhoOutMin), float(c_.rhoOutMax)};
-    }
 
     // The step's few scalars come back through pinned memory: one DMA, no staging copy, at each of the two
     // synchronisations of a step.
@@ -302,7 +298,7 @@ private:
     // Radix sort of (cell key, index), then every array gathered into the sorted order and packed for the loop;
     // with `flagged`, the exclusion check is made on the way (see cellKeys).
     void sortByCell(uint32_t* flagged) {
-        cellKeys<<<blocks(n_), kBlock>>>(grid_, pos_.p, rho_.p, n_, nb_, key_.p, index_.p, exclusionLimits(), flagged);
+        cellKeys<<<blocks(n_), kBlock>>>(grid_, pos_.p, rho_.p, n_, nb_, key_.p, index_.p, exclusionLimits(c_), flagged);
         CK_LAUNCH("cellKeys");
         phases_.mark("keys");
         size_t tmp = sortTemp_.n;

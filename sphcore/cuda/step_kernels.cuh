@@ -7,7 +7,7 @@
 #include "../physics/time_integration.h"
 #include "../solver/cell_grid.h"
 #include "block_reduce.cuh"
-#include "cell_sort_kernels.cuh"
+#include "../physics/exclusion_rule.h"
 
 namespace coast::sph {
 namespace {  // internal linkage: included by gpu_backend.cu only
@@ -77,7 +77,7 @@ __global__ void moveKernel(const RigidMotionStep* steps, int nsteps, const uint3
 
 __global__ void flagKernel(const Vec3d* pos, const float* rho, uint32_t nb, uint32_t n, ExclusionLimits l, uint32_t* count) {
     uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < n && excluded(l, pos[i], rho[i], i < nb)) atomicAdd(count, 1u);
+    if (i < n && exclusionOf(l, pos[i], rho[i], i < nb) != Exclusion::Kept) atomicAdd(count, 1u);
 }
 
 }  // namespace

@@ -47,6 +47,11 @@ double domainCoordinate(const CaseXml& xml, const tinyxml2::XMLElement* e, const
 
 }  // namespace
 
+ExclusionLimits exclusionLimits(const SimConfig& c) {
+    return {{c.mapMin[0], c.mapMin[1], c.mapMin[2]}, {c.mapMax[0], c.mapMax[1], c.mapMax[2]}, float(c.rhoOutMin),
+            float(c.rhoOutMax)};
+}
+
 CellGrid makeSimulationGrid(const SimConfig& c) {
     return makeCellGrid({c.mapMin[0], c.mapMin[1], c.mapMin[2]}, {c.mapMax[0], c.mapMax[1], c.mapMax[2]}, 2 * c.h,
                         c.cellReach, c.twoD, c.periodic);

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "coast/case_xml.h"
+#include "../physics/exclusion_rule.h"
 #include "cell_grid.h"
 #include "coast/particle_files.h"
 
@@ -46,6 +47,8 @@ SimConfig loadSimConfig(const CaseXml& xml, const PartRootInfo& bi4);
 
 // The cell grid of a run (cells of side 2h/cellReach, periodic axes wrapping).
 CellGrid makeSimulationGrid(const SimConfig& c);
+// The domain and density limits of a run, for exclusionOf.
+ExclusionLimits exclusionLimits(const SimConfig& c);
 // DualSPHysics PeriMode code: 0 none, 1 X, 2 Y, 4 Z, summed.
 int periodicMode(const PeriodicAxes& p);
 

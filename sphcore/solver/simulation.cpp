@@ -30,8 +30,6 @@ std::string diffusionName(DiffusionKind d) {
     return "?";
 }
 
-bool finite(const Vec3d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
-
 }  // namespace
 
 Simulation::Simulation(RunOptions opt)
@@ -54,10 +52,10 @@ Simulation::Simulation(RunOptions opt)
 }
 
 void Simulation::excludeParticles(double time) {
-    const float rmin = float(c_.rhoOutMin), rmax = float(c_.rhoOutMax);
+    const ExclusionLimits limits = exclusionLimits(c_);
     // Boundary particles never leave: a boundary out of range means the run is broken.
     for (size_t i = 0; i < s_.nBound; ++i)
-        if (!std::isfinite(s_.rho[i]) || s_.rho[i] > rmax) {
+        if (exclusionOf(limits, s_.pos[i], s_.rho[i], true) == Exclusion::BrokenBoundary) {
             std::ostringstream m;
             m << "unstable at t=" << time << " s (step " << stepCount_ << "): boundary particle id " << s_.idp[i]
               << " at (" << s_.pos[i].x << ", " << s_.pos[i].y << ", " << s_.pos[i].z << ") has density " << s_.rho[i];
@@ -68,24 +66,16 @@ void Simulation::excludeParticles(double time) {
     std::ostringstream nanReport, outReport;
     for (size_t i = s_.nBound; i < s_.n; ++i) {
         const Vec3d& p = s_.pos[i];
-        OutReason why{};
-        bool out = false;
-        if (!finite(p) || !std::isfinite(s_.rho[i])) {
+        const Exclusion e = exclusionOf(limits, p, s_.rho[i], false);
+        if (e == Exclusion::NotFinite) {
             if (nan < 5)
                 nanReport << "\n  particle id " << s_.idp[i] << " at (" << s_.posPre[i].x << ", " << s_.posPre[i].y << ", "
                           << s_.posPre[i].z << ") before the step, density " << s_.rhoPre[i];
             ++nan;
             continue;
         }
-        if (p.x < c_.mapMin[0] || p.x > c_.mapMax[0] || p.y < c_.mapMin[1] || p.y > c_.mapMax[1] ||
-            p.z < c_.mapMin[2] || p.z > c_.mapMax[2]) {
-            out = true;
-            why = OutReason::Position;
-        } else if (s_.rho[i] < rmin || s_.rho[i] > rmax) {
-            out = true;
-            why = OutReason::Density;
-        }
-        if (out) {
+        if (e != Exclusion::Kept) {
+            const OutReason why = e == Exclusion::Position ? OutReason::Position : OutReason::Density;
             writer_->queueExcluded(s_.idp[i], p, s_.vel[i], s_.rho[i], why);
             ++excludedTotal_;
             if (++excludedHere <= 5)
