@@ -2,6 +2,7 @@
 // the Shepard filter.
 #pragma once
 #include <cuda_runtime.h>
+#include <bit>
 #include <cstdint>
 
 #include "../physics/fluid_interaction.h"
@@ -74,6 +75,10 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
                                  HitBuffer& hits, Pair&& pair) {
     const uint32_t nc = uint32_t(v.grid.cellCount());
     const HitColumn column(hits);
+    // 1e-18 <= r2 < support2 (the particle itself left out) as one unsigned compare: the bits of floats >= 0
+    // are in their order, and NaN fails as before.
+    constexpr uint32_t kSelfBits = std::bit_cast<uint32_t>(1e-18f);
+    const uint32_t supportSpan = __float_as_uint(support2) - kSelfBits;
     int count = 0;
     auto flush = [&]() {
         for (int k = 0; k < count; ++k) {
@@ -102,7 +107,7 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
                 const float4 pb = posRho[b];
                 const float dx = ax - pb.x, dy = ay - pb.y, dz = az - pb.z;
                 const float r2 = dx * dx + dy * dy + dz * dz;
-                if (r2 < support2 && r2 >= 1e-18f) column.put(count++, b | tag);
+                if (__float_as_uint(r2) - kSelfBits < supportSpan) column.put(count++, b | tag);
             }
         }
     };
