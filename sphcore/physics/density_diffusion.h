@@ -34,20 +34,28 @@ template <bool WithBoundary> struct FourtakasDiffusion {
     float rho0gOverB = 0;  // rho0 |g| / B
     float invGamma = 1.f / 7.f;
     float c2 = 0, c3 = 0, c4 = 0;  // binomial coefficients of (1+u)^(1/gamma)
+    bool seriesEverywhere = false;  // |u| < kSeriesRange for every |dz| below the support
 
-    static FourtakasDiffusion make(float coef, float rho0, float rho0gOverB, float invGamma) {
+    static constexpr float kSeriesRange = 0.05f;
+
+    // support: the largest |dz| of a pair (2h).
+    static FourtakasDiffusion make(float coef, float rho0, float rho0gOverB, float invGamma, double support) {
         FourtakasDiffusion d{coef, rho0, rho0gOverB, invGamma};
         const double k = invGamma;
         d.c2 = float(k * (k - 1) / 2);
         d.c3 = float(k * (k - 1) * (k - 2) / 6);
         d.c4 = float(k * (k - 1) * (k - 2) * (k - 3) / 24);
+        d.seriesEverywhere = double(rho0gOverB) * support < double(kSeriesRange);
         return d;
     }
-    // rho^H_a - rho^H_b = rho0 ((1 + u)^(1/gamma) - 1), u = -rho0 g dz / B, for a at height dz above b. Within
-    // a kernel support |u| is ~1e-3, where four terms of the binomial series are exact to float rounding.
+    // rho^H_a - rho^H_b = rho0 ((1 + u)^(1/gamma) - 1), u = -rho0 g dz / B, for a at height dz above b, |dz|
+    // below the support. There |u| is ~1e-3, where four terms of the binomial series are exact to float rounding.
+    // Whether every pair is in the series' range is known per case, so on a GPU the test per pair is a branch
+    // all lanes take alike.
     COAST_HD float hydrostaticDifference(float dz) const {
         const float u = -rho0gOverB * dz;
-        if (u > -0.05f && u < 0.05f) return rho0 * u * (invGamma + u * (c2 + u * (c3 + u * c4)));
+        if (seriesEverywhere || (u > -kSeriesRange && u < kSeriesRange))
+            return rho0 * u * (invGamma + u * (c2 + u * (c3 + u * c4)));
         return rho0 * (powf(1.f + u, invGamma) - 1.f);
     }
     COAST_HD float term(float rhoA, float rhoB, float invRhoB, float dz, float fac, float massB,

@@ -53,15 +53,17 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
         if constexpr (Kernel::kTensileCorrection) prs += tensile(w, a.tensile, invRhoB, pB);
         s.ace += (-massB * prs * fac) * dr;
         const float dvdr = dot(dv, dr);
-        s.ace += visco.accel(dr, r2, dv, dvdr, invR2eta, a.rho, rhoB, massB, fac, bIsBoundary);
+        const float mu = h * dvdr * invR2eta;  // the artificial viscosity's and the time step's
+        s.ace += visco.accel(dr, r2, dv, mu, invR2eta, a.rho, rhoB, massB, fac, bIsBoundary);
         s.arho += massB * dvdr * fac;
         if constexpr (Diffusion::kActive) {
-            if (!bIsBoundary || Diffusion::kWithBoundary)
-                s.diffusion += diffusion.term(a.rho, rhoB, invRhoB, dr.z, fac, massB, r2 * invR2eta);
+            const float d = diffusion.term(a.rho, rhoB, invRhoB, dr.z, fac, massB, r2 * invR2eta);
+            // A factor, not a branch, leaves boundary neighbours out: the lanes of a warp hold both kinds.
+            if constexpr (Diffusion::kWithBoundary) s.diffusion += d;
+            else s.diffusion += (bIsBoundary ? 0.f : 1.f) * d;
         }
         s.nearBoundary |= int(bIsBoundary);
-        float vdt = h * dvdr * invR2eta;
-        s.viscdt = vdt > s.viscdt ? vdt : s.viscdt;
+        s.viscdt = fmaxf(mu, s.viscdt);
         return {fac, invRhoB};
     }
 
@@ -80,8 +82,7 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
         float fac = kernel.facInside(r, invR);
         float dvdr = dot(dv, dr);
         s.arho += massB * dvdr * fac;
-        float vdt = h * dvdr / (r2 + eta2);
-        s.viscdt = vdt > s.viscdt ? vdt : s.viscdt;
+        s.viscdt = fmaxf(h * dvdr / (r2 + eta2), s.viscdt);
     }
 
     // Monaghan (2000) artificial pressure against tensile instability: R (W/W(dp))^4, R = 0.01 p/rho^2 per

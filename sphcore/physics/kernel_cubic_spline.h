@@ -41,20 +41,22 @@ template <class Real> struct CubicSplineKernelT {
         return Real(0);
     }
     COAST_HD Real fac(Real r) const { return fac(r, Real(1) / r); }
-    // For r inside the support (the pair loop has r < 2h): one branch picks the piece for both.
-    COAST_HD Real facInside(Real r, Real invR) const {
-        Real q = r * invH;
-        return q <= Real(1) ? facNear(q, invR) : facFar(q, invR);
-    }
+    // For r inside the support (the pair loop has r < 2h), with selects instead of a branch: the lanes of a warp
+    // hold neighbours on both pieces, and a branch made them run both paths plus its own bookkeeping.
     COAST_HD void wAndFacInside(Real r, Real invR, Real& w, Real& f) const {
-        Real q = r * invH;
-        if (q <= Real(1)) {
-            w = wNear(q);
-            f = facNear(q, invR);
-        } else {
-            w = wFar(q);
-            f = facFar(q, invR);
-        }
+        const Real q = r * invH, t = Real(2) - q, t2 = t * t;
+        const bool nearPiece = q <= Real(1);
+        const Real wn = Real(1) + q * q * (Real(0.75) * q - Real(1.5)), wf = Real(0.25) * t2 * t;
+        w = alpha * (nearPiece ? wn : wf);
+        f = facShape(q, t2, nearPiece) * invR;
+    }
+    COAST_HD Real facInside(Real r, Real invR) const {
+        const Real q = r * invH, t = Real(2) - q;
+        return facShape(q, t * t, q <= Real(1)) * invR;
+    }
+    // dW/dr on either piece: -0.75 alpha/h times q (4 - 3q) near, (2 - q)^2 far.
+    COAST_HD Real facShape(Real q, Real t2, bool nearPiece) const {
+        return -Real(0.75) * alpha * invH * (nearPiece ? q * (Real(4) - Real(3) * q) : t2);
     }
     static constexpr bool kTensileCorrection = true;
 };

@@ -8,7 +8,7 @@ struct LaminarViscosity {
     float nu = 1e-6f, nuBound = 1e-6f;
     float eta2 = 0;
 
-    COAST_HD Vec3f accel(Vec3f /*dr*/, float r2, Vec3f dv, float /*dvdr*/, float invR2eta, float rhoA, float rhoB,
+    COAST_HD Vec3f accel(Vec3f /*dr*/, float r2, Vec3f dv, float /*mu*/, float invR2eta, float rhoA, float rhoB,
                          float massB, float fac, bool boundaryPair) const {
         float n = boundaryPair ? nuBound : nu;
         float s = massB * 4.f * n * (fac * r2) * invR2eta / (rhoA + rhoB);

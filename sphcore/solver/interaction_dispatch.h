@@ -28,20 +28,21 @@ template <class Use> auto dispatchInteraction(const SimConfig& c, Use&& use) {
     auto withDiffusion = [&](auto kernel, auto visco) {
         const float coef = float(c.diffusionValue * c.h * c.cs0);
         const double g = std::sqrt(c.gx * c.gx + c.gy * c.gy + c.gz * c.gz);
-        const float rho0gOverB = float(c.rho0 * g / c.b), invGamma = float(1 / c.gamma);
+        const float rho0gOverB = float(c.rho0 * g / c.b), invGamma = float(1 / c.gamma), rho0 = float(c.rho0);
+        const double support = 2 * c.h;
         switch (c.diffusion) {
             case DiffusionKind::Molteni: return finish(kernel, visco, MolteniDiffusion{coef});
             case DiffusionKind::Fourtakas:
-                return finish(kernel, visco, FourtakasDiffusion<false>::make(coef, float(c.rho0), rho0gOverB, invGamma));
+                return finish(kernel, visco, FourtakasDiffusion<false>::make(coef, rho0, rho0gOverB, invGamma, support));
             case DiffusionKind::FourtakasFull:
-                return finish(kernel, visco, FourtakasDiffusion<true>::make(coef, float(c.rho0), rho0gOverB, invGamma));
+                return finish(kernel, visco, FourtakasDiffusion<true>::make(coef, rho0, rho0gOverB, invGamma, support));
             default: return finish(kernel, visco, NoDensityDiffusion{});
         }
     };
     auto withVisco = [&](auto kernel) {
         if (c.visco == ViscoKind::Artificial)
             return withDiffusion(kernel, ArtificialViscosity{float(c.viscoValue), float(c.viscoValue * c.viscoBoundFactor),
-                                                             float(c.cs0), float(c.h), eta2});
+                                                             float(c.cs0)});
         return withDiffusion(kernel, LaminarViscosity{float(c.viscoValue), float(c.viscoValue * c.viscoBoundFactor), eta2});
     };
     if (c.kernel == KernelKind::CubicSpline) return withVisco(CubicSplineKernel::make(c.h, c.twoD));

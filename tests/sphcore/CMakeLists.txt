@@ -1,5 +1,5 @@
 add_executable(sphcore_tests kernel_test.cpp eos_test.cpp shepard_test.cpp piston_solitary_test.cpp sps_test.cpp
-               neighbour_visit_test.cpp exclusion_rule_test.cpp)
+               neighbour_visit_test.cpp exclusion_rule_test.cpp fluid_pair_test.cpp)
 target_link_libraries(sphcore_tests PRIVATE coast_sph coast_test_support GTest::gtest_main)
 gtest_discover_tests(sphcore_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

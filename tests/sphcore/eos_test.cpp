@@ -36,12 +36,18 @@ TEST(TimeStep, DualSPHysicsLimits) {
 TEST(FourtakasDiffusion, HydrostaticDifferenceMatchesThePowerLaw) {
     // rho0 ((1 - rho0 g dz / B)^(1/gamma) - 1) in double, against the float series/power used per pair:
     // the dam break (B = 168171) and the forest flume (cs0 90.8 m/s) over +-2h and far beyond the series' range.
+    // A support of 20 m reaches beyond the series' range (the per-pair test decides); one of 0.07 m does not.
     for (double b : {168171.43, 1000 * 90.8 * 90.8 / 7}) {
-        auto d = coast::sph::FourtakasDiffusion<false>::make(1.f, 1000.f, float(1000 * 9.81 / b), 1.f / 7.f);
-        for (double dz : {-10.0, -3.0, -0.35, -0.03, -1e-3, -1e-5, 1e-5, 1e-3, 0.03, 0.35, 3.0, 10.0}) {
-            const double exact = 1000 * (std::pow(1 - 1000 * 9.81 / b * dz, 1 / 7.0) - 1);
-            EXPECT_NEAR(d.hydrostaticDifference(float(dz)), exact, 2e-5 * std::fabs(exact) + 1e-9)
-                << "B " << b << ", dz " << dz;
+        for (double support : {20.0, 0.07}) {
+            auto d = FourtakasDiffusion<false>::make(1.f, 1000.f, float(1000 * 9.81 / b), 1.f / 7.f, support);
+            EXPECT_EQ(d.seriesEverywhere, support < 1);
+            for (double dz : {-10.0, -3.0, -0.35, -0.069, -0.03, -1e-3, -1e-5, 1e-5, 1e-3, 0.03, 0.069, 0.35, 3.0,
+                              10.0}) {
+                if (std::fabs(dz) >= support) continue;
+                const double exact = 1000 * (std::pow(1 - 1000 * 9.81 / b * dz, 1 / 7.0) - 1);
+                EXPECT_NEAR(d.hydrostaticDifference(float(dz)), exact, 2e-5 * std::fabs(exact) + 1e-9)
+                    << "B " << b << ", dz " << dz << ", support " << support;
+            }
         }
     }
 }
@@ -53,15 +59,16 @@ TEST(FourtakasDiffusion, InnerVariantLeavesOutFluidNextToABoundary) {
     const float h = 0.0346f;
     auto inner = FluidInteraction<CubicSplineKernel, ArtificialViscosity, FourtakasDiffusion<false>>{};
     inner.kernel = CubicSplineKernel::make(h, false);
-    inner.visco = ArtificialViscosity{0.1f, 0.1f, 33.f, h, 0.01f * h * h};
-    inner.diffusion = FourtakasDiffusion<false>::make(0.1f * h * 33.f, 1000.f, 1000.f * 9.81f / 156960.f, 1.f / 7.f);
+    inner.visco = ArtificialViscosity{0.1f, 0.1f, 33.f};
+    const float rho0gOverB = 1000.f * 9.81f / 156960.f;
+    inner.diffusion = FourtakasDiffusion<false>::make(0.1f * h * 33.f, 1000.f, rho0gOverB, 1.f / 7.f, 2 * h);
     inner.h = h;
     inner.eta2 = 0.01f * h * h;
     inner.support2 = 4 * h * h;
     auto full = FluidInteraction<CubicSplineKernel, ArtificialViscosity, FourtakasDiffusion<true>>{};
     full.kernel = inner.kernel;
     full.visco = inner.visco;
-    full.diffusion = FourtakasDiffusion<true>::make(0.1f * h * 33.f, 1000.f, 1000.f * 9.81f / 156960.f, 1.f / 7.f);
+    full.diffusion = FourtakasDiffusion<true>::make(0.1f * h * 33.f, 1000.f, rho0gOverB, 1.f / 7.f, 2 * h);
     full.h = h;
     full.eta2 = inner.eta2;
     full.support2 = inner.support2;
