@@ -4,6 +4,7 @@
 #include <cuda_runtime.h>
 #include <bit>
 #include <cstdint>
+#include <type_traits>
 
 #include "../physics/fluid_interaction.h"
 #include "../physics/shepard_filter.h"
@@ -69,10 +70,14 @@ struct HitColumn {
 // candidates into their own columns of `hits`, and evaluate the hits together once any lane's column is
 // nearly full: the pair physics then runs with nearly every lane busy, whatever the rows each lane's hits came
 // from. Every lane of the warp must call this (inactive ones with active = false).
-template <Images kImages, class Pair>
+// With two pair functions, a lane evaluates its hits with the first where `first` holds and with the second
+// elsewhere, chosen once per evaluation of the lists rather than at every hit.
+struct NoSecondPair {};
+
+template <Images kImages, class Pair, class OtherPair = NoSecondPair>
 __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__ posRho, bool active, const Vec3d& p,
                                  float4 pa4, bool withBoundary, float support2, const ImageShifts& shifts,
-                                 HitBuffer& hits, Pair&& pair) {
+                                 HitBuffer& hits, Pair&& pair, bool first = true, OtherPair&& otherPair = {}) {
     const uint32_t nc = uint32_t(v.grid.cellCount());
     const HitColumn column(hits);
     // 1e-18 <= r2 < support2 (the particle itself left out) as one unsigned compare: the bits of floats >= 0
@@ -80,7 +85,7 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
     constexpr uint32_t kSelfBits = std::bit_cast<uint32_t>(1e-18f);
     const uint32_t supportSpan = __float_as_uint(support2) - kSelfBits;
     int count = 0;
-    auto flush = [&]() {
+    auto evaluate = [&](auto& use) {
         for (int k = 0; k < count; ++k) {
             const uint32_t e = column.get(k);
             uint32_t b = e;
@@ -92,8 +97,13 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
             }
             const float4 pb = posRho[b];
             const Vec3f dr{ax - pb.x, ay - pb.y, az - pb.z};
-            pair(b, pb, dr, norm2(dr), b < v.nb);
+            use(b, pb, dr, norm2(dr), b < v.nb);
         }
+    };
+    auto flush = [&]() {
+        if constexpr (std::is_same_v<std::decay_t<OtherPair>, NoSecondPair>) evaluate(pair);
+        else if (first) evaluate(pair);
+        else evaluate(otherPair);
         count = 0;
     };
     auto scan = [&](uint32_t b0, uint32_t b1, uint32_t image) {
@@ -162,19 +172,21 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
     SpsPairSums turb;
     if constexpr (kSps)
         if (aFluid) turb.taOverRho = scaled(turbulence.tau[a], self.invRho);
-    forEachNeighbour<kImages>(v, posRho, active, v.pos[a], pa4, aFluid, in.support2, shifts, hits,
-                              [&](uint32_t b, float4 pb, Vec3f dr, float r2, bool bound) {
+    // Fluid particles gather the full pair physics, boundary particles only continuity from their fluid neighbours.
+    // The side of b is known per hit only: the pair physics takes it as a value (selects, not branches).
+    auto fluidPair = [&](uint32_t b, float4 pb, Vec3f dr, float r2, bool bound) {
         const float4 vb = velPress[b];
         const Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
-        if (!aFluid) {
-            in.boundaryFrom(dr, r2, dv, v.massFluid, sum);
-            return;
-        }
-        // The side of b is known per hit only: the pair physics takes it as a value (selects, not branches).
         const float massB = bound ? v.massBound : v.massFluid;
         const PairFactors f = in.fluidFrom(dr, r2, dv, self, pb.w, vb.w, massB, bound, sum);
         if constexpr (kSps) turb.add(turbulence.sps, turbulence.tau[b], dv, dr, f.fac, f.invRhoB, massB);
-    });
+    };
+    auto boundaryPair = [&](uint32_t b, float4, Vec3f dr, float r2, bool) {
+        const float4 vb = velPress[b];
+        in.boundaryFrom(dr, r2, Vec3f{va.x - vb.x, va.y - vb.y, va.z - vb.z}, v.massFluid, sum);
+    };
+    forEachNeighbour<kImages>(v, posRho, active, v.pos[a], pa4, aFluid, in.support2, shifts, hits, fluidPair, aFluid,
+                              boundaryPair);
     if (active) {
         if (aFluid) {
             myAce = sqrtf(norm2(sum.ace));
