@@ -65,6 +65,9 @@ struct HitColumn {
     }
 };
 
+// What forEachNeighbour is given in place of a second pair function when it has only one.
+struct NoSecondPair {};
+
 // Calls pair(b, posRho[b], dr, r2, bIsBoundary) for every neighbour b of particle a within the support. The 32
 // lanes of a warp walk the same sequence of cell rows (a row the support misses is empty for that lane), filter
 // candidates into their own columns of `hits`, and evaluate the hits together once any lane's column is
@@ -72,8 +75,6 @@ struct HitColumn {
 // from. Every lane of the warp must call this (inactive ones with active = false).
 // With two pair functions, a lane evaluates its hits with the first where `first` holds and with the second
 // elsewhere, chosen once per evaluation of the lists rather than at every hit.
-struct NoSecondPair {};
-
 template <Images kImages, class Pair, class OtherPair = NoSecondPair>
 __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__ posRho, bool active, const Vec3d& p,
                                  float4 pa4, bool withBoundary, float support2, const ImageShifts& shifts,
