@@ -225,9 +225,8 @@ private:
         return r;
     }
 
-
-    // The step's few scalars come back through pinned memory: one DMA, no staging copy, at each of the two
-    // synchronisations of a step.
+    // The step's few scalars come back through pinned memory: one DMA, no staging copy, at the step's one
+    // synchronisation (and at an exclusion check that cannot wait for the next sort).
     template <class T> const T* readBack(const T* device, size_t count) {
         CK(cudaMemcpyAsync(pinned_, device, sizeof(T) * count, cudaMemcpyDeviceToHost));
         CK(cudaStreamSynchronize(0));

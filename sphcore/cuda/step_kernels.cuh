@@ -3,11 +3,11 @@
 #include <cuda_runtime.h>
 #include <cstdint>
 
+#include "../physics/exclusion_rule.h"
 #include "../physics/rigid_motion.h"
 #include "../physics/time_integration.h"
 #include "../solver/cell_grid.h"
 #include "block_reduce.cuh"
-#include "../physics/exclusion_rule.h"
 
 namespace coast::sph {
 namespace {  // internal linkage: included by gpu_backend.cu only
