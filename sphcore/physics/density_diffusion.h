@@ -25,36 +25,38 @@ struct MolteniDiffusion {
 };
 
 // Fourtakas et al. (2019): diffuses only the dynamic part, removing the hydrostatic density difference.
-// dz = z_a - z_b. kWithBoundary selects the "full" variant (fluid-boundary pairs too).
-template <bool WithBoundary> struct FourtakasDiffusion {
+// dz = z_a - z_b. kWithBoundary selects the "full" variant (fluid-boundary pairs too). kSeriesOnly: every pair's
+// |u| is in the series' range (seriesCovers, known per case), so no per-pair test is compiled: a GPU kept it as a
+// per-lane branch even when all lanes took the same side.
+template <bool WithBoundary, bool SeriesOnly = false> struct FourtakasDiffusion {
     static constexpr bool kActive = true;
     static constexpr bool kWithBoundary = WithBoundary;
+    static constexpr bool kSeriesOnly = SeriesOnly;
     float coef = 0;        // delta * h * c0
     float rho0 = 1000;
     float rho0gOverB = 0;  // rho0 |g| / B
     float invGamma = 1.f / 7.f;
     float c2 = 0, c3 = 0, c4 = 0;  // binomial coefficients of (1+u)^(1/gamma)
-    bool seriesEverywhere = false;  // |u| < kSeriesRange for every |dz| below the support
 
     static constexpr float kSeriesRange = 0.05f;
 
-    // support: the largest |dz| of a pair (2h).
-    static FourtakasDiffusion make(float coef, float rho0, float rho0gOverB, float invGamma, double support) {
+    // Whether |u| < kSeriesRange for every |dz| below the support (the largest |dz| of a pair, 2h).
+    static bool seriesCovers(float rho0gOverB, double support) {
+        return double(rho0gOverB) * support < double(kSeriesRange);
+    }
+    static FourtakasDiffusion make(float coef, float rho0, float rho0gOverB, float invGamma) {
         FourtakasDiffusion d{coef, rho0, rho0gOverB, invGamma};
         const double k = invGamma;
         d.c2 = float(k * (k - 1) / 2);
         d.c3 = float(k * (k - 1) * (k - 2) / 6);
         d.c4 = float(k * (k - 1) * (k - 2) * (k - 3) / 24);
-        d.seriesEverywhere = double(rho0gOverB) * support < double(kSeriesRange);
         return d;
     }
     // rho^H_a - rho^H_b = rho0 ((1 + u)^(1/gamma) - 1), u = -rho0 g dz / B, for a at height dz above b, |dz|
     // below the support. There |u| is ~1e-3, where four terms of the binomial series are exact to float rounding.
-    // Whether every pair is in the series' range is known per case, so on a GPU the test per pair is a branch
-    // all lanes take alike.
     COAST_HD float hydrostaticDifference(float dz) const {
         const float u = -rho0gOverB * dz;
-        if (seriesEverywhere || (u > -kSeriesRange && u < kSeriesRange))
+        if (SeriesOnly || (u > -kSeriesRange && u < kSeriesRange))
             return rho0 * u * (invGamma + u * (c2 + u * (c3 + u * c4)));
         return rho0 * (powf(1.f + u, invGamma) - 1.f);
     }

@@ -1,5 +1,6 @@
 #pragma once
 #include <cmath>
+#include <type_traits>
 
 #include "../physics/artificial_viscosity.h"
 #include "../physics/density_diffusion.h"
@@ -30,12 +31,16 @@ template <class Use> auto dispatchInteraction(const SimConfig& c, Use&& use) {
         const double g = std::sqrt(c.gx * c.gx + c.gy * c.gy + c.gz * c.gz);
         const float rho0gOverB = float(c.rho0 * g / c.b), invGamma = float(1 / c.gamma), rho0 = float(c.rho0);
         const double support = 2 * c.h;
+        const bool series = FourtakasDiffusion<false>::seriesCovers(rho0gOverB, support);
+        auto fourtakas = [&](auto withBoundary) {
+            constexpr bool kFull = decltype(withBoundary)::value;
+            if (series) return finish(kernel, visco, FourtakasDiffusion<kFull, true>::make(coef, rho0, rho0gOverB, invGamma));
+            return finish(kernel, visco, FourtakasDiffusion<kFull, false>::make(coef, rho0, rho0gOverB, invGamma));
+        };
         switch (c.diffusion) {
             case DiffusionKind::Molteni: return finish(kernel, visco, MolteniDiffusion{coef});
-            case DiffusionKind::Fourtakas:
-                return finish(kernel, visco, FourtakasDiffusion<false>::make(coef, rho0, rho0gOverB, invGamma, support));
-            case DiffusionKind::FourtakasFull:
-                return finish(kernel, visco, FourtakasDiffusion<true>::make(coef, rho0, rho0gOverB, invGamma, support));
+            case DiffusionKind::Fourtakas: return fourtakas(std::false_type{});
+            case DiffusionKind::FourtakasFull: return fourtakas(std::true_type{});
             default: return finish(kernel, visco, NoDensityDiffusion{});
         }
     };

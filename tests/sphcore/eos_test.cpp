@@ -39,14 +39,23 @@ TEST(FourtakasDiffusion, HydrostaticDifferenceMatchesThePowerLaw) {
     // A support of 20 m reaches beyond the series' range (the per-pair test decides); one of 0.07 m does not.
     for (double b : {168171.43, 1000 * 90.8 * 90.8 / 7}) {
         for (double support : {20.0, 0.07}) {
-            auto d = FourtakasDiffusion<false>::make(1.f, 1000.f, float(1000 * 9.81 / b), 1.f / 7.f, support);
-            EXPECT_EQ(d.seriesEverywhere, support < 1);
+            const float rho0gOverB = float(1000 * 9.81 / b);
+            const bool series = FourtakasDiffusion<false>::seriesCovers(rho0gOverB, support);
+            EXPECT_EQ(series, support < 1);
+            const auto general = FourtakasDiffusion<false>::make(1.f, 1000.f, rho0gOverB, 1.f / 7.f);
+            const auto seriesOnly = FourtakasDiffusion<false, true>::make(1.f, 1000.f, rho0gOverB, 1.f / 7.f);
             for (double dz : {-10.0, -3.0, -0.35, -0.069, -0.03, -1e-3, -1e-5, 1e-5, 1e-3, 0.03, 0.069, 0.35, 3.0,
                               10.0}) {
                 if (std::fabs(dz) >= support) continue;
                 const double exact = 1000 * (std::pow(1 - 1000 * 9.81 / b * dz, 1 / 7.0) - 1);
-                EXPECT_NEAR(d.hydrostaticDifference(float(dz)), exact, 2e-5 * std::fabs(exact) + 1e-9)
+                const float got = series ? seriesOnly.hydrostaticDifference(float(dz))
+                                         : general.hydrostaticDifference(float(dz));
+                EXPECT_NEAR(got, exact, 2e-5 * std::fabs(exact) + 1e-9)
                     << "B " << b << ", dz " << dz << ", support " << support;
+                // Where the series covers the support, the general form (test per pair) gives the same value.
+                if (series) {
+                    EXPECT_EQ(got, general.hydrostaticDifference(float(dz)));
+                }
             }
         }
     }
@@ -61,14 +70,14 @@ TEST(FourtakasDiffusion, InnerVariantLeavesOutFluidNextToABoundary) {
     inner.kernel = CubicSplineKernel::make(h, false);
     inner.visco = ArtificialViscosity{0.1f, 0.1f, 33.f};
     const float rho0gOverB = 1000.f * 9.81f / 156960.f;
-    inner.diffusion = FourtakasDiffusion<false>::make(0.1f * h * 33.f, 1000.f, rho0gOverB, 1.f / 7.f, 2 * h);
+    inner.diffusion = FourtakasDiffusion<false>::make(0.1f * h * 33.f, 1000.f, rho0gOverB, 1.f / 7.f);
     inner.h = h;
     inner.eta2 = 0.01f * h * h;
     inner.support2 = 4 * h * h;
     auto full = FluidInteraction<CubicSplineKernel, ArtificialViscosity, FourtakasDiffusion<true>>{};
     full.kernel = inner.kernel;
     full.visco = inner.visco;
-    full.diffusion = FourtakasDiffusion<true>::make(0.1f * h * 33.f, 1000.f, rho0gOverB, 1.f / 7.f, 2 * h);
+    full.diffusion = FourtakasDiffusion<true>::make(0.1f * h * 33.f, 1000.f, rho0gOverB, 1.f / 7.f);
     full.h = h;
     full.eta2 = inner.eta2;
     full.support2 = inner.support2;

@@ -58,12 +58,14 @@ struct TextbookPair {
 TEST(FluidPair, TermsMatchTheTextbookFormulas) {
     // CaseDambreak-like constants: h = 0.0147, B = 1.6817e5, cs0 = sqrt(7 B / rho0), alpha 0.1, delta 0.1.
     const TextbookPair ref{0.0147, std::sqrt(7 * 168171.0 / 1000), 0.1, 0.05, 0.1, 1000, 168171, 7, 9.81};
-    using Pair = FluidInteraction<CubicSplineKernel, ArtificialViscosity, FourtakasDiffusion<false>>;
+    // The series-only diffusion: what the dispatch picks for such a case (seriesCovers).
+    using Pair = FluidInteraction<CubicSplineKernel, ArtificialViscosity, FourtakasDiffusion<false, true>>;
     Pair in{};
     in.kernel = CubicSplineKernel::make(ref.h, false);
     in.visco = ArtificialViscosity{float(ref.alpha), float(ref.alphaBound), float(ref.cs0)};
-    in.diffusion = FourtakasDiffusion<false>::make(float(ref.delta * ref.h * ref.cs0), 1000.f,
-                                                   float(1000 * 9.81 / ref.b), 1.f / 7.f, 2 * ref.h);
+    ASSERT_TRUE(FourtakasDiffusion<false>::seriesCovers(float(1000 * 9.81 / ref.b), 2 * ref.h));
+    in.diffusion = FourtakasDiffusion<false, true>::make(float(ref.delta * ref.h * ref.cs0), 1000.f,
+                                                         float(1000 * 9.81 / ref.b), 1.f / 7.f);
     in.h = float(ref.h);
     in.eta2 = float(0.01 * ref.h * ref.h);
     in.support2 = float(4 * ref.h * ref.h);
