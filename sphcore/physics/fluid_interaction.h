@@ -20,6 +20,13 @@ struct FluidSelf {
     float tensile;  // p / rho^2 scaled by the tensile correction's factor for the sign of p
 };
 
+// What neighbour b receives from a pair that fluid particle a evaluates for both (see fluidWithMirror).
+struct MirrorTerms {
+    Vec3f ace{0.f, 0.f, 0.f};
+    float arho = 0.f;
+    float diffusion = 0.f;
+};
+
 // What one pair evaluation computed that other terms of the same pair reuse.
 struct PairFactors {
     float fac;      // gradW = fac * (r_a - r_b)
@@ -30,6 +37,7 @@ struct PairFactors {
 // with density diffusion), for one choice of kernel, viscosity and diffusion fixed at compile time.
 template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
     using ViscoType = Visco;
+    using DiffusionType = Diffusion;
     Kernel kernel;
     Visco visco;
     Diffusion diffusion;
@@ -43,6 +51,23 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
     // Fluid particle a gathers from neighbour b (fluid or boundary); dr = r_a - r_b, dv = v_a - v_b.
     COAST_HD PairFactors fluidFrom(Vec3f dr, float r2, Vec3f dv, const FluidSelf& a, float rhoB, float pB,
                                    float massB, bool bIsBoundary, InteractionSums& s) const {
+        return fromNeighbour<false>(dr, r2, dv, a, rhoB, pB, massB, 0.f, bIsBoundary, s, nullptr);
+    }
+
+    // The pair of fluid particle a (mass massA) and neighbour b evaluated once for both: a's terms into s, as
+    // fluidFrom, and b's into m. For a fluid b, m is what b's own fluidFrom would give: the momentum term with
+    // the sign turned (the masses are equal and both terms are symmetric in a and b), the continuity term with
+    // a's mass, and the diffusion term seen from b. For a boundary b only m.arho is b's (boundaryFrom's term).
+    COAST_HD void fluidWithMirror(Vec3f dr, float r2, Vec3f dv, const FluidSelf& a, float rhoB, float pB,
+                                  float massB, float massA, bool bIsBoundary, InteractionSums& s,
+                                  MirrorTerms& m) const {
+        fromNeighbour<true>(dr, r2, dv, a, rhoB, pB, massB, massA, bIsBoundary, s, &m);
+    }
+
+    template <bool kMirror>
+    COAST_HD PairFactors fromNeighbour(Vec3f dr, float r2, Vec3f dv, const FluidSelf& a, float rhoB, float pB,
+                                       float massB, float massA, bool bIsBoundary, InteractionSums& s,
+                                       MirrorTerms* m) const {
         // One reciprocal square root and two reciprocals serve every term of the pair.
         const float invR = reciprocalSqrt(r2), r = r2 * invR;
         const float invRhoB = 1.f / rhoB, invR2eta = 1.f / (r2 + eta2);
@@ -51,16 +76,27 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
         else fac = kernel.facInside(r, invR);
         float prs = (a.p + pB) * (a.invRho * invRhoB);
         if constexpr (Kernel::kTensileCorrection) prs += tensile(w, a.tensile, invRhoB, pB);
-        s.ace += (-massB * prs * fac) * dr;
+        const Vec3f pressure = (-massB * prs * fac) * dr;
+        s.ace += pressure;
         const float dvdr = dot(dv, dr);
         const float mu = h * dvdr * invR2eta;  // the artificial viscosity's and the time step's
-        s.ace += visco.accel(dr, r2, dv, mu, invR2eta, a.rho, rhoB, massB, fac, bIsBoundary);
+        const Vec3f viscous = visco.accel(dr, r2, dv, mu, invR2eta, a.rho, rhoB, massB, fac, bIsBoundary);
+        s.ace += viscous;
         s.arho += massB * dvdr * fac;
+        if constexpr (kMirror) {
+            const Vec3f both = pressure + viscous;
+            m->ace = Vec3f{-both.x, -both.y, -both.z};
+            m->arho = massA * dvdr * fac;
+        }
         if constexpr (Diffusion::kActive) {
-            const float d = diffusion.term(a.rho, rhoB, invRhoB, dr.z, fac, massB, r2 * invR2eta);
+            const float ratio = r2 * invR2eta;
+            const float d = diffusion.term(a.rho, rhoB, invRhoB, dr.z, fac, massB, ratio);
             // A factor, not a branch, leaves boundary neighbours out: the lanes of a warp hold both kinds.
             if constexpr (Diffusion::kWithBoundary) s.diffusion += d;
             else s.diffusion += (bIsBoundary ? 0.f : 1.f) * d;
+            if constexpr (kMirror) m->diffusion = diffusion.term(rhoB, a.rho, a.invRho, -dr.z, fac, massA, ratio);
+        } else if constexpr (kMirror) {
+            m->diffusion = 0.f;
         }
         s.nearBoundary |= int(bIsBoundary);
         s.viscdt = fmaxf(mu, s.viscdt);

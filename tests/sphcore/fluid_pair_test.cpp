@@ -53,22 +53,30 @@ struct TextbookPair {
     }
 };
 
-}  // namespace
+// CaseDambreak-like constants: h = 0.0147, B = 1.6817e5, cs0 = sqrt(7 B / rho0), alpha 0.1, delta 0.1.
+TextbookPair damBreakPair() { return {0.0147, std::sqrt(7 * 168171.0 / 1000), 0.1, 0.05, 0.1, 1000, 168171, 7, 9.81}; }
 
-TEST(FluidPair, TermsMatchTheTextbookFormulas) {
-    // CaseDambreak-like constants: h = 0.0147, B = 1.6817e5, cs0 = sqrt(7 B / rho0), alpha 0.1, delta 0.1.
-    const TextbookPair ref{0.0147, std::sqrt(7 * 168171.0 / 1000), 0.1, 0.05, 0.1, 1000, 168171, 7, 9.81};
-    // The series-only diffusion: what the dispatch picks for such a case (seriesCovers).
-    using Pair = FluidInteraction<CubicSplineKernel, ArtificialViscosity, FourtakasDiffusion<false, true>>;
-    Pair in{};
+// The solver's pair physics for those constants, with the series-only diffusion that the dispatch picks for such
+// a case (seriesCovers).
+using DamBreakPair = FluidInteraction<CubicSplineKernel, ArtificialViscosity, FourtakasDiffusion<false, true>>;
+DamBreakPair damBreakInteraction(const TextbookPair& ref) {
+    DamBreakPair in{};
     in.kernel = CubicSplineKernel::make(ref.h, false);
     in.visco = ArtificialViscosity{float(ref.alpha), float(ref.alphaBound), float(ref.cs0)};
-    ASSERT_TRUE(FourtakasDiffusion<false>::seriesCovers(float(1000 * 9.81 / ref.b), 2 * ref.h));
     in.diffusion = FourtakasDiffusion<false, true>::make(float(ref.delta * ref.h * ref.cs0), 1000.f,
                                                          float(1000 * 9.81 / ref.b), 1.f / 7.f);
     in.h = float(ref.h);
     in.eta2 = float(0.01 * ref.h * ref.h);
     in.support2 = float(4 * ref.h * ref.h);
+    return in;
+}
+
+}  // namespace
+
+TEST(FluidPair, TermsMatchTheTextbookFormulas) {
+    const TextbookPair ref = damBreakPair();
+    ASSERT_TRUE(FourtakasDiffusion<false>::seriesCovers(float(1000 * 9.81 / ref.b), 2 * ref.h));
+    const DamBreakPair in = damBreakInteraction(ref);
     struct Case { double dr[3], dv[3], rhoB, pB; bool boundary; const char* what; };
     const Case cases[] = {
         {{0.006, -0.002, 0.004}, {-0.3, 0.1, -0.2}, 1003, 1500, false, "near piece, approaching, fluid"},
@@ -95,6 +103,48 @@ TEST(FluidPair, TermsMatchTheTextbookFormulas) {
         EXPECT_NEAR(s.diffusion, diffusion, 2e-4 * std::fabs(diffusion) + 1e-12) << c.what;
         EXPECT_NEAR(s.viscdt, std::max(mu, 0.0), 2e-5 * std::fabs(mu)) << c.what;
         EXPECT_EQ(s.nearBoundary, int(c.boundary)) << c.what;
+    }
+}
+
+TEST(FluidPair, MirrorIsWhatTheNeighbourGathers) {
+    // A pair evaluated once for both: a's sums are fluidFrom's to the bit, and b's terms are the textbook terms
+    // of b gathering from a (dr and dv reversed); for a boundary b, its continuity term with a's mass.
+    const TextbookPair ref = damBreakPair();
+    const DamBreakPair in = damBreakInteraction(ref);
+    struct Case { double dr[3], dv[3], rhoB, pB; bool boundary; const char* what; };
+    const Case cases[] = {
+        {{0.006, -0.002, 0.004}, {-0.3, 0.1, -0.2}, 1003, 1500, false, "near piece, approaching"},
+        {{0.012, 0.011, -0.015}, {-0.5, -0.4, 0.6}, 998, -300, false, "far piece, approaching, tension"},
+        {{-0.020, 0.004, 0.009}, {0.2, 0.0, 0.1}, 1001, 700, false, "far piece, receding"},
+        {{0.003, 0.008, 0.013}, {0.1, -0.4, -0.7}, 1012, 2100, true, "boundary neighbour"},
+    };
+    const double rhoA = 1006, pA = 900, massFluid = 3.2e-6, massBound = 2.9e-6;
+    for (const Case& c : cases) {
+        const double massB = c.boundary ? massBound : massFluid;
+        const Vec3f dr{float(c.dr[0]), float(c.dr[1]), float(c.dr[2])};
+        const Vec3f dv{float(c.dv[0]), float(c.dv[1]), float(c.dv[2])};
+        const FluidSelf a = in.self(float(rhoA), float(pA));
+        InteractionSums gathered, withMirror;
+        MirrorTerms m;
+        in.fluidFrom(dr, norm2(dr), dv, a, float(c.rhoB), float(c.pB), float(massB), c.boundary, gathered);
+        in.fluidWithMirror(dr, norm2(dr), dv, a, float(c.rhoB), float(c.pB), float(massB), float(massFluid),
+                           c.boundary, withMirror, m);
+        EXPECT_EQ(withMirror.ace.x, gathered.ace.x) << c.what;
+        EXPECT_EQ(withMirror.ace.y, gathered.ace.y) << c.what;
+        EXPECT_EQ(withMirror.ace.z, gathered.ace.z) << c.what;
+        EXPECT_EQ(withMirror.arho, gathered.arho) << c.what;
+        EXPECT_EQ(withMirror.diffusion, gathered.diffusion) << c.what;
+        EXPECT_EQ(withMirror.viscdt, gathered.viscdt) << c.what;
+        const double back[3] = {-c.dr[0], -c.dr[1], -c.dr[2]}, dvBack[3] = {-c.dv[0], -c.dv[1], -c.dv[2]};
+        double ace[3], arho, diffusion, mu;
+        ref.eval(back, dvBack, c.rhoB, c.pB, rhoA, pA, massFluid, false, ace, arho, diffusion, mu);
+        EXPECT_NEAR(m.arho, arho, 2e-5 * std::fabs(arho)) << c.what;
+        if (c.boundary) continue;  // a wall particle keeps only its continuity term
+        const double scale = std::sqrt(ace[0] * ace[0] + ace[1] * ace[1] + ace[2] * ace[2]);
+        EXPECT_NEAR(m.ace.x, ace[0], 2e-5 * scale) << c.what;
+        EXPECT_NEAR(m.ace.y, ace[1], 2e-5 * scale) << c.what;
+        EXPECT_NEAR(m.ace.z, ace[2], 2e-5 * scale) << c.what;
+        EXPECT_NEAR(m.diffusion, diffusion, 2e-4 * std::fabs(diffusion) + 1e-12) << c.what;
     }
 }
 
