@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -50,7 +51,7 @@ public:
         CK(cudaSetDevice(device));
         cudaDeviceProp prop{};
         CK(cudaGetDeviceProperties(&prop, device));
-        name_ = std::string("GPU (CUDA, ") + prop.name + ")";
+        name_ = std::string("GPU (CUDA, ") + prop.name;
         grid_ = makeSimulationGrid(c);
         shifts_ = imageShifts(grid_);
         eos_ = TaitEos::make(c.b, c.rho0, c.gamma);
@@ -79,6 +80,24 @@ public:
             for (size_t i = 0; i < s.n; ++i) maxId = std::max(maxId, s.idp[i]);
             tauById_.alloc(size_t(maxId) + 1);
         }
+        // Each pair once, for both particles, wherever the domain has no periodic side; COAST_GPU_GATHER=1 asks for
+        // the gather pass instead (its sums are in a fixed order, so its runs repeat bit for bit).
+        const char* gather = std::getenv("COAST_GPU_GATHER");
+        mirrored_ = !grid_.periodic() && !(gather && *gather && std::strcmp(gather, "0") != 0);
+        name_ += mirrored_ ? "; each pair once for both particles)" : "; each particle gathers its pairs)";
+        if (mirrored_) {
+            aceRhoSum_.alloc(cap);
+            diffusionSum_.alloc(cap);
+            nearBoundary_.alloc(cap);
+            CK(cudaMemset(aceRhoSum_.p, 0, sizeof(float4) * cap));
+            CK(cudaMemset(diffusionSum_.p, 0, sizeof(float) * cap));
+            if (sps_) {
+                strainDiagXySum_.alloc(cap);
+                strainXzYzSum_.alloc(cap);
+                CK(cudaMemset(strainDiagXySum_.p, 0, sizeof(float4) * cap));
+                CK(cudaMemset(strainXzYzSum_.p, 0, sizeof(float2) * cap));
+            }
+        }
         count_.alloc(1);
         CK(cudaMallocHost(&pinned_, kPinnedBytes));
         size_t tmp = 0;
@@ -100,7 +119,9 @@ public:
         return 2 * state                                                      // state + sort copies
                + sizeof(Vec3f) + sizeof(float) + 4 * sizeof(uint32_t)       // forces, sort keys
                + 2 * sizeof(float4)                                         // packed for the loop
-               + (sps_ ? 2 * sizeof(SymTensor) : 0);                        // SPS stresses
+               + (sps_ ? 2 * sizeof(SymTensor) : 0)                         // SPS stresses
+               + (mirrored_ ? sizeof(float4) + sizeof(float) + 1 : 0)       // the mirrored pass's sums
+               + (mirrored_ && sps_ ? sizeof(float4) + sizeof(float2) : 0);  // and its strain rates
     }
 
     void fromHost() override {
@@ -268,18 +289,47 @@ private:
         return s;
     }
 
+    // The stresses T = tau/rho the force pass divides: fresh from the velocities (at the start and after an
+    // output), otherwise the previous evaluation's, brought into this evaluation's order.
+    template <Images kImages> void prepareStress() {
+        if (freshStress_)
+            spsStressKernel<decltype(in_.kernel), kImages><<<blocks(n_), kBlock>>>(
+                in_.kernel, in_.support2, *sps_, view(), posRho_.p, velPress_.p, tau_.p, shifts_);
+        else
+            gatherStress<<<blocks(n_), kBlock>>>(tauById_.p, idp_.p, nb_, n_, tau_.p);
+        CK_LAUNCH(freshStress_ ? "spsStress" : "gatherStress");
+        freshStress_ = false;
+    }
+
+    template <bool kSps> void launchMirrored() {
+        const MirrorSums sums{aceRhoSum_.p, diffusionSum_.p, nearBoundary_.p, strainDiagXySum_.p, strainXzYzSum_.p};
+        const SpsView turbulence = kSps ? SpsView{*sps_, tau_.p, tauById_.p, idp_.p} : SpsView{};
+        if (n_ > nb_)
+            interactMirrored<In, kSps><<<blocks(n_ - nb_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, sums,
+                                                                     stats_.p, turbulence);
+        CK_LAUNCH("interactMirrored");
+        finishForces<In, kSps><<<blocks(n_), kBlock>>>(in_, n_, nb_, sums, velPress_.p, view().gravity, ace_.p,
+                                                       arho_.p, stats_.p, turbulence);
+        CK_LAUNCH("finishForces");
+    }
+
     void launchInteract() {
+        if (mirrored_) {
+            if constexpr (std::is_same_v<typename In::ViscoType, LaminarViscosity>) {
+                if (sps_) {
+                    prepareStress<Images::None>();
+                    launchMirrored<true>();
+                    return;
+                }
+            }
+            launchMirrored<false>();
+            return;
+        }
         withImages([&](auto images) {
             constexpr Images kImages = decltype(images)::value;
             if constexpr (std::is_same_v<typename In::ViscoType, LaminarViscosity>) {
                 if (sps_) {
-                    if (freshStress_)
-                        spsStressKernel<decltype(in_.kernel), kImages><<<blocks(n_), kBlock>>>(
-                            in_.kernel, in_.support2, *sps_, view(), posRho_.p, velPress_.p, tau_.p, shifts_);
-                    else
-                        gatherStress<<<blocks(n_), kBlock>>>(tauById_.p, idp_.p, nb_, n_, tau_.p);
-                    CK_LAUNCH(freshStress_ ? "spsStress" : "gatherStress");
-                    freshStress_ = false;
+                    prepareStress<kImages>();
                     interact<In, true, kImages><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p,
                                                                         arho_.p, stats_.p,
                                                                         SpsView{*sps_, tau_.p, tauById_.p, idp_.p},
@@ -341,6 +391,12 @@ private:
     DeviceBuffer<SymTensor> tau_, tauById_;  // this evaluation's order; the next evaluation's, by particle id
     bool freshStress_ = true;
     DeviceBuffer<float4> posRho_, velPress_;
+    bool mirrored_ = false;
+    DeviceBuffer<float4> aceRhoSum_;
+    DeviceBuffer<float> diffusionSum_;
+    DeviceBuffer<uint8_t> nearBoundary_;
+    DeviceBuffer<float4> strainDiagXySum_;
+    DeviceBuffer<float2> strainXzYzSum_;
     float maxVel2Fluid_ = 0;
     // stats_: the three maxima of the force pass, the maximum speed of all particles, and the count of the
     // deferred exclusion check (a uint32).

@@ -75,10 +75,15 @@ struct NoSecondPair {};
 // from. Every lane of the warp must call this (inactive ones with active = false).
 // With two pair functions, a lane evaluates its hits with the first where `first` holds and with the second
 // elsewhere, chosen once per evaluation of the lists rather than at every hit.
-template <Images kImages, class Pair, class OtherPair = NoSecondPair>
+// With kHalfFluid, fluid neighbours come from half the rows only, those after the particle's own row (and in its
+// own row those after `self`), so that each fluid pair is met once, by the particle that comes first; boundary
+// neighbours come from every row.
+template <Images kImages, bool kHalfFluid = false, class Pair, class OtherPair = NoSecondPair>
 __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__ posRho, bool active, const Vec3d& p,
                                  float4 pa4, bool withBoundary, float support2, const ImageShifts& shifts,
-                                 HitBuffer& hits, Pair&& pair, bool first = true, OtherPair&& otherPair = {}) {
+                                 HitBuffer& hits, Pair&& pair, bool first = true, OtherPair&& otherPair = {},
+                                 uint32_t self = 0) {
+    static_assert(!kHalfFluid || kImages == Images::None, "half-row traversal is for domains without periodic sides");
     const uint32_t nc = uint32_t(v.grid.cellCount());
     const HitColumn column(hits);
     // 1e-18 <= r2 < support2 (the particle itself left out) as one unsigned compare: the bits of floats >= 0
@@ -122,16 +127,23 @@ __device__ void forEachNeighbour(const DeviceView& v, const float4* __restrict__
             }
         }
     };
+    // Rows come in one order for every lane (dz outer, dy inner, one segment each without periodic sides): the
+    // own row is the middle one, and the rows after it hold the cells of higher index.
+    const int ownRow = v.grid.twoD ? v.grid.reach : v.grid.reach * (2 * v.grid.reach + 1) + v.grid.reach;
     auto rows = [&](const Vec3d& q, bool wrap, bool reachable, uint32_t copy) {
+        int row = 0;
         forEachRowSegment(v.grid, RowSegments::around(v.grid, q), wrap, [&](bool ok, int c0, int c1, const int* w) {
             const uint32_t image = wrap ? uint32_t(imageIndex(w[0], w[1], w[2])) : copy;
+            const bool fluidRow = !kHalfFluid || row >= ownRow;
             uint32_t bb0 = 0, bb1 = 0, fb0 = 0, fb1 = 0;
             if (ok && reachable) {
                 if (withBoundary) bb0 = v.start[c0], bb1 = v.start[c1];
-                fb0 = v.start[nc + c0], fb1 = v.start[nc + c1];
+                if (fluidRow) fb0 = v.start[nc + c0], fb1 = v.start[nc + c1];
+                if (kHalfFluid && row == ownRow) fb0 = max(fb0, self + 1);
             }
             scan(bb0, bb1, image);
-            scan(fb0, fb1, image);
+            if (fluidRow) scan(fb0, fb1, image);
+            ++row;
         });
     };
     if constexpr (kImages == Images::Shifted) {
@@ -213,6 +225,143 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
         atomicMaxPositive(&stats[0], bAce);
         atomicMaxPositive(&stats[1], bVisc);
         atomicMaxPositive(&stats[2], bVel);  // max |v|^2 over fluid, for the time step
+    }
+}
+
+// Adds (x, y, z, w) to the four floats at p in the L2 cache: one 16-byte reduction from sm_90 on, four before;
+// nothing comes back to the thread.
+__device__ __forceinline__ void reduceAdd4(float4* p, float x, float y, float z, float w) {
+#if __CUDA_ARCH__ >= 900
+    asm volatile("red.global.add.v4.f32 [%0], {%1, %2, %3, %4};" ::"l"(p), "f"(x), "f"(y), "f"(z), "f"(w) : "memory");
+#else
+    atomicAdd(&p->x, x), atomicAdd(&p->y, y), atomicAdd(&p->z, z), atomicAdd(&p->w, w);
+#endif
+}
+
+// Adds (x, y) to the two floats at p, as reduceAdd4.
+__device__ __forceinline__ void reduceAdd2(float2* p, float x, float y) {
+#if __CUDA_ARCH__ >= 900
+    asm volatile("red.global.add.v2.f32 [%0], {%1, %2};" ::"l"(p), "f"(x), "f"(y) : "memory");
+#else
+    atomicAdd(&p->x, x), atomicAdd(&p->y, y);
+#endif
+}
+
+// Where the mirrored force pass sums: dv/dt and drho/dt (without diffusion) per particle, the diffusion share
+// apart (the inner variants drop it next to a boundary), each fluid particle's boundary flag, and with SPS the
+// strain rate (xx, yy, zz, xy and xz, yz). The sums start at zero: finishForces clears them again once read.
+struct MirrorSums {
+    float4* aceRho;
+    float* diffusion;
+    uint8_t* nearBoundary;
+    float4* strainDiagXy;
+    float2* strainXzYz;
+};
+
+// The force pass with each pair evaluated once (Newton's third law): one thread per fluid particle takes its
+// boundary neighbours from every row and its fluid neighbours from the half of the rows after its own (see
+// forEachNeighbour), keeps its own terms in registers and adds the neighbour's to it in global memory. Boundary
+// particles run no traversal: their continuity term comes from their fluid neighbours. With kSps, the stress
+// divergence and the strain rate are mirrored the same way. For domains without periodic sides; the gather pass
+// (interact) covers those.
+template <class In, bool kSps>
+__global__ void __launch_bounds__(kBlock) interactMirrored(In in, DeviceView v, const float4* __restrict__ posRho,
+                                                           const float4* __restrict__ velPress, MirrorSums out,
+                                                           float* stats, SpsView turbulence) {
+    __shared__ HitBuffer hits;
+    const uint32_t nc = uint32_t(v.grid.cellCount());
+    const uint32_t i = v.nb + blockIdx.x * blockDim.x + threadIdx.x;
+    // Fluid sorted past every cell is to be excluded: it is in no cell, so it must add to no one.
+    const bool active = i < v.start[2 * nc];
+    const uint32_t a = active ? i : v.nb;
+    const float4 pa4 = posRho[a], va4 = velPress[a];
+    const Vec3f va{va4.x, va4.y, va4.z};
+    const FluidSelf self = in.self(pa4.w, va4.w);
+    InteractionSums sum;
+    SpsPairSums turb;
+    if constexpr (kSps) turb.taOverRho = scaled(turbulence.tau[a], self.invRho);
+    auto pair = [&](uint32_t b, float4 pb, Vec3f dr, float r2, bool bound) {
+        const float4 vb = velPress[b];
+        const Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
+        const float massB = bound ? v.massBound : v.massFluid;
+        MirrorTerms m;
+        const PairFactors f = in.fluidWithMirror(dr, r2, dv, self, pb.w, vb.w, massB, v.massFluid, bound, sum, m);
+        if constexpr (kSps) {
+            StrainRate sb;
+            Vec3f aceB;
+            turb.addWithMirror(turbulence.sps, turbulence.tau[b], dv, dr, f.fac, f.invRhoB, massB,
+                               v.massFluid * self.invRho, sb, aceB);
+            m.ace += aceB;
+            reduceAdd4(out.strainDiagXy + b, sb.xx, sb.yy, sb.zz, sb.xy);
+            reduceAdd2(out.strainXzYz + b, sb.xz, sb.yz);
+        }
+        reduceAdd4(out.aceRho + b, m.ace.x, m.ace.y, m.ace.z, m.arho);
+        if constexpr (In::DiffusionType::kActive) atomicAdd(out.diffusion + b, m.diffusion);
+    };
+    forEachNeighbour<Images::None, true>(v, posRho, active, v.pos[a], pa4, true, in.support2, ImageShifts{}, hits,
+                                         pair, true, NoSecondPair{}, a);
+    if (active) {
+        Vec3f own = sum.ace;
+        if constexpr (kSps) {
+            own += turb.ace;
+            const StrainRate& g = turb.strain;
+            reduceAdd4(out.strainDiagXy + a, g.xx, g.yy, g.zz, g.xy);
+            reduceAdd2(out.strainXzYz + a, g.xz, g.yz);
+        }
+        reduceAdd4(out.aceRho + a, own.x, own.y, own.z, sum.arho);
+        if constexpr (In::DiffusionType::kActive) atomicAdd(out.diffusion + a, sum.diffusion);
+        out.nearBoundary[a] = uint8_t(sum.nearBoundary);
+    }
+    const float bVisc = blockMax(active ? sum.viscdt : 0.f);
+    if (threadIdx.x == 0) atomicMaxPositive(&stats[1], bVisc);
+}
+
+// The mirrored pass's sums made into the step's dv/dt (with gravity) and drho/dt, with kSps each fluid particle's
+// next stress (kept by particle id), the time step's maxima of |dv/dt| and |v|^2 over the fluid, and the sums
+// cleared for the next evaluation.
+template <class In, bool kSps>
+__global__ void __launch_bounds__(kBlock) finishForces(In in, uint32_t n, uint32_t nb, MirrorSums sums,
+                                                       const float4* __restrict__ velPress, Vec3f gravity, Vec3f* ace,
+                                                       float* arho, float* stats, SpsView turbulence) {
+    const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+    float myAce = 0.f, myVel = 0.f;
+    if (i < n) {
+        const float4 t = sums.aceRho[i];
+        sums.aceRho[i] = make_float4(0.f, 0.f, 0.f, 0.f);
+        InteractionSums s;
+        s.ace = Vec3f{t.x, t.y, t.z};
+        s.arho = t.w;
+        if constexpr (In::DiffusionType::kActive) {
+            s.diffusion = sums.diffusion[i];
+            sums.diffusion[i] = 0.f;
+        }
+        StrainRate g;
+        if constexpr (kSps) {
+            const float4 d = sums.strainDiagXy[i];
+            const float2 o = sums.strainXzYz[i];
+            sums.strainDiagXy[i] = make_float4(0.f, 0.f, 0.f, 0.f);
+            sums.strainXzYz[i] = make_float2(0.f, 0.f);
+            g.xx = d.x, g.yy = d.y, g.zz = d.z, g.xy = d.w, g.xz = o.x, g.yz = o.y;
+        }
+        if (i >= nb) {
+            s.nearBoundary = sums.nearBoundary[i];
+            const float4 v4 = velPress[i];
+            myAce = sqrtf(norm2(s.ace));
+            myVel = v4.x * v4.x + v4.y * v4.y + v4.z * v4.z;
+            ace[i] = s.ace + gravity;
+            arho[i] = in.densityRate(s);
+            if constexpr (kSps) turbulence.tauById[turbulence.idp[i]] = turbulence.sps.stress(g);
+        } else {
+            ace[i] = Vec3f{0.f, 0.f, 0.f};
+            arho[i] = s.arho;
+        }
+    }
+    const float bAce = blockMax(myAce);
+    __syncthreads();
+    const float bVel = blockMax(myVel);
+    if (threadIdx.x == 0) {
+        atomicMaxPositive(&stats[0], bAce);
+        atomicMaxPositive(&stats[2], bVel);
     }
 }
 

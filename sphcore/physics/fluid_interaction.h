@@ -58,10 +58,10 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
     // fluidFrom, and b's into m. For a fluid b, m is what b's own fluidFrom would give: the momentum term with
     // the sign turned (the masses are equal and both terms are symmetric in a and b), the continuity term with
     // a's mass, and the diffusion term seen from b. For a boundary b only m.arho is b's (boundaryFrom's term).
-    COAST_HD void fluidWithMirror(Vec3f dr, float r2, Vec3f dv, const FluidSelf& a, float rhoB, float pB,
-                                  float massB, float massA, bool bIsBoundary, InteractionSums& s,
-                                  MirrorTerms& m) const {
-        fromNeighbour<true>(dr, r2, dv, a, rhoB, pB, massB, massA, bIsBoundary, s, &m);
+    COAST_HD PairFactors fluidWithMirror(Vec3f dr, float r2, Vec3f dv, const FluidSelf& a, float rhoB, float pB,
+                                         float massB, float massA, bool bIsBoundary, InteractionSums& s,
+                                         MirrorTerms& m) const {
+        return fromNeighbour<true>(dr, r2, dv, a, rhoB, pB, massB, massA, bIsBoundary, s, &m);
     }
 
     template <bool kMirror>

@@ -18,14 +18,14 @@ struct StrainRate {
     float xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
 
     // Neighbour b with volume vb: dv_i/dx_j += vb (v_b - v_a)_i dW/dx_j, gradW = fac * (r_a - r_b).
-    COAST_HD void add(Vec3f dvBA, Vec3f dr, float fac, float vb) {
+    COAST_HD static StrainRate term(Vec3f dvBA, Vec3f dr, float fac, float vb) {
         const float f = fac * vb, gx = f * dr.x, gy = f * dr.y, gz = f * dr.z;
-        xx += dvBA.x * gx;
-        yy += dvBA.y * gy;
-        zz += dvBA.z * gz;
-        xy += 0.5f * (dvBA.x * gy + dvBA.y * gx);
-        xz += 0.5f * (dvBA.x * gz + dvBA.z * gx);
-        yz += 0.5f * (dvBA.y * gz + dvBA.z * gy);
+        return {dvBA.x * gx, 0.5f * (dvBA.x * gy + dvBA.y * gx), 0.5f * (dvBA.x * gz + dvBA.z * gx), dvBA.y * gy,
+                0.5f * (dvBA.y * gz + dvBA.z * gy), dvBA.z * gz};
+    }
+    COAST_HD void add(Vec3f dvBA, Vec3f dr, float fac, float vb) {
+        const StrainRate t = term(dvBA, dr, fac, vb);
+        xx += t.xx, xy += t.xy, xz += t.xz, yy += t.yy, yz += t.yz, zz += t.zz;
     }
 };
 
@@ -86,6 +86,18 @@ struct SpsPairSums {
                       float massB) {
         strain.add(Vec3f{-dv.x, -dv.y, -dv.z}, dr, fac, massB * invRhoB);
         ace += sps.accel(taOverRho, tb, invRhoB, massB, dr, fac);
+    }
+
+    // The same pair for fluid neighbour b as well (see FluidInteraction::fluidWithMirror): b's strain term is a's
+    // with a's volume, and b's stress divergence is a's with the sign turned (equal masses, the same tensor sum).
+    COAST_HD void addWithMirror(const SpsTurbulence& sps, const SymTensor& tb, Vec3f dv, Vec3f dr, float fac,
+                                float invRhoB, float massB, float volumeA, StrainRate& strainB, Vec3f& aceB) {
+        const Vec3f dvBA{-dv.x, -dv.y, -dv.z};
+        strain.add(dvBA, dr, fac, massB * invRhoB);
+        strainB = StrainRate::term(dvBA, dr, fac, volumeA);
+        const Vec3f t = sps.accel(taOverRho, tb, invRhoB, massB, dr, fac);
+        ace += t;
+        aceB = Vec3f{-t.x, -t.y, -t.z};
     }
 };
 

@@ -4,6 +4,7 @@
 #include <cuda_runtime_api.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "analysis/flow_metrics.h"
 #include "box_case.h"
@@ -96,6 +97,15 @@ TEST(GpuAgreement, DamBreak3DHalfSecond) {
 TEST(GpuAgreement, DamBreak3DCellsOf2h) {
     REQUIRE_GPU();
     damBreak3D("DamBreak3DFull", 1);
+}
+
+// Without periodic sides or SPS the GPU evaluates each pair once for both particles; COAST_GPU_GATHER=1 runs the
+// pass that gathers each particle's own sums instead, which must agree as well.
+TEST(GpuAgreement, DamBreak3DGatherPass) {
+    REQUIRE_GPU();
+    setenv("COAST_GPU_GATHER", "1", 1);
+    damBreak3D("DamBreak3DGather", 0);
+    unsetenv("COAST_GPU_GATHER");
 }
 
 TEST(GpuAgreement, DamBreak2DLaminarSpsSymplecticWendland) {
