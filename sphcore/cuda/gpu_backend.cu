@@ -80,15 +80,21 @@ public:
             for (size_t i = 0; i < s.n; ++i) maxId = std::max(maxId, s.idp[i]);
             tauById_.alloc(size_t(maxId) + 1);
         }
-        // Each pair once, for both particles, wherever the domain has no periodic side; COAST_GPU_GATHER=1 asks for
-        // the gather pass instead (its sums are in a fixed order, so its runs repeat bit for bit).
-        const char* gather = std::getenv("COAST_GPU_GATHER");
-        mirrored_ = !grid_.periodic() && !(gather && *gather && std::strcmp(gather, "0") != 0);
+        // Each pair once, for both particles, where the domain has no periodic side and there is no SPS (whose
+        // strain rates would double the reductions per pair). COAST_GPU_PASS=gather or =mirror overrides that
+        // (mirror still only without periodic sides); the gather pass sums in a fixed order, so its runs repeat
+        // bit for bit.
+        const char* pass = std::getenv("COAST_GPU_PASS");
+        const std::string asked = pass ? pass : "";
+        if (!asked.empty() && asked != "gather" && asked != "mirror")
+            throw std::runtime_error("COAST_GPU_PASS: expected gather or mirror, not '" + asked + "'");
+        mirrored_ = !grid_.periodic() && (asked == "mirror" || (asked.empty() && !sps_));
         name_ += mirrored_ ? "; each pair once for both particles)" : "; each particle gathers its pairs)";
         if (mirrored_) {
             aceRhoSum_.alloc(cap);
             diffusionSum_.alloc(cap);
             nearBoundary_.alloc(cap);
+            mayTouchWall_.alloc(cap);
             CK(cudaMemset(aceRhoSum_.p, 0, sizeof(float4) * cap));
             CK(cudaMemset(diffusionSum_.p, 0, sizeof(float) * cap));
             if (sps_) {
@@ -120,7 +126,7 @@ public:
                + sizeof(Vec3f) + sizeof(float) + 4 * sizeof(uint32_t)       // forces, sort keys
                + 2 * sizeof(float4)                                         // packed for the loop
                + (sps_ ? 2 * sizeof(SymTensor) : 0)                         // SPS stresses
-               + (mirrored_ ? sizeof(float4) + sizeof(float) + 1 : 0)       // the mirrored pass's sums
+               + (mirrored_ ? sizeof(float4) + sizeof(float) + 2 : 0)       // the mirrored pass's sums
                + (mirrored_ && sps_ ? sizeof(float4) + sizeof(float2) : 0);  // and its strain rates
     }
 
@@ -302,8 +308,13 @@ private:
     }
 
     template <bool kSps> void launchMirrored() {
-        const MirrorSums sums{aceRhoSum_.p, diffusionSum_.p, nearBoundary_.p, strainDiagXySum_.p, strainXzYzSum_.p};
+        const MirrorSums sums{aceRhoSum_.p,     diffusionSum_.p,  nearBoundary_.p,
+                              mayTouchWall_.p, strainDiagXySum_.p, strainXzYzSum_.p};
         const SpsView turbulence = kSps ? SpsView{*sps_, tau_.p, tauById_.p, idp_.p} : SpsView{};
+        if (kDiffusionApart<In> && n_ > nb_) {
+            markMayTouchWall<<<blocks(n_ - nb_), kBlock>>>(view(), mayTouchWall_.p);
+            CK_LAUNCH("markMayTouchWall");
+        }
         if (n_ > nb_)
             interactMirrored<In, kSps><<<blocks(n_ - nb_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, sums,
                                                                      stats_.p, turbulence);
@@ -394,7 +405,7 @@ private:
     bool mirrored_ = false;
     DeviceBuffer<float4> aceRhoSum_;
     DeviceBuffer<float> diffusionSum_;
-    DeviceBuffer<uint8_t> nearBoundary_;
+    DeviceBuffer<uint8_t> nearBoundary_, mayTouchWall_;
     DeviceBuffer<float4> strainDiagXySum_;
     DeviceBuffer<float2> strainXzYzSum_;
     float maxVel2Fluid_ = 0;

@@ -247,16 +247,40 @@ __device__ __forceinline__ void reduceAdd2(float2* p, float x, float y) {
 #endif
 }
 
-// Where the mirrored force pass sums: dv/dt and drho/dt (without diffusion) per particle, the diffusion share
-// apart (the inner variants drop it next to a boundary), each fluid particle's boundary flag, and with SPS the
-// strain rate (xx, yy, zz, xy and xz, yz). The sums start at zero: finishForces clears them again once read.
+// Where the mirrored force pass sums: dv/dt and drho/dt (with diffusion) per particle; the diffusion share apart
+// for the fluid particles that may have a wall within the support (`mayTouchWall`), since the inner variants drop
+// it there when one does; each fluid particle's boundary flag; and with SPS the strain rate (xx, yy, zz, xy and
+// xz, yz). The sums start at zero: finishForces clears them again once read. A sum less reductions is the point:
+// the card's L2 takes about 1.8e11 16-byte reductions per second (bench/RESULTS.md), so each costs as much as
+// the arithmetic of a pair.
 struct MirrorSums {
     float4* aceRho;
     float* diffusion;
     uint8_t* nearBoundary;
+    const uint8_t* mayTouchWall;
     float4* strainDiagXy;
     float2* strainXzYz;
 };
+
+// Whether the diffusion share must be summed apart: only the inner variants (Molteni, Fourtakas) drop it next to
+// a wall.
+template <class In> constexpr bool kDiffusionApart = In::DiffusionType::kActive && !In::DiffusionType::kWithBoundary;
+
+// Flags the fluid particles with a boundary particle in the cell rows around their cell (2 reach + 1 cells each
+// way): only those can have one within the support. No flag, no separate diffusion sum for that particle.
+__global__ void markMayTouchWall(DeviceView v, uint8_t* flag) {
+    const uint32_t i = v.nb + blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= v.n) return;
+    const CellGrid& g = v.grid;
+    int cx, cy, cz;
+    g.cellCoords(v.pos[i], cx, cy, cz);
+    const int R = g.reach;
+    bool any = false;
+    for (int z = max(cz - R, 0); z <= min(cz + R, g.nz - 1); ++z)
+        for (int y = g.twoD ? 0 : max(cy - R, 0); y <= (g.twoD ? 0 : min(cy + R, g.ny - 1)); ++y)
+            any |= v.start[g.cellIndex(min(cx + R, g.nx - 1), y, z) + 1] > v.start[g.cellIndex(max(cx - R, 0), y, z)];
+    flag[i] = uint8_t(any);
+}
 
 // The force pass with each pair evaluated once (Newton's third law): one thread per fluid particle takes its
 // boundary neighbours from every row and its fluid neighbours from the half of the rows after its own (see
@@ -295,8 +319,11 @@ __global__ void __launch_bounds__(kBlock) interactMirrored(In in, DeviceView v, 
             reduceAdd4(out.strainDiagXy + b, sb.xx, sb.yy, sb.zz, sb.xy);
             reduceAdd2(out.strainXzYz + b, sb.xz, sb.yz);
         }
-        reduceAdd4(out.aceRho + b, m.ace.x, m.ace.y, m.ace.z, m.arho);
-        if constexpr (In::DiffusionType::kActive) atomicAdd(out.diffusion + b, m.diffusion);
+        // A wall particle's drho/dt has no diffusion.
+        const float arhoB = In::DiffusionType::kActive ? m.arho + (bound ? 0.f : m.diffusion) : m.arho;
+        reduceAdd4(out.aceRho + b, m.ace.x, m.ace.y, m.ace.z, arhoB);
+        if constexpr (kDiffusionApart<In>)
+            if (!bound && out.mayTouchWall[b]) atomicAdd(out.diffusion + b, m.diffusion);
     };
     forEachNeighbour<Images::None, true>(v, posRho, active, v.pos[a], pa4, true, in.support2, ImageShifts{}, hits,
                                          pair, true, NoSecondPair{}, a);
@@ -308,9 +335,11 @@ __global__ void __launch_bounds__(kBlock) interactMirrored(In in, DeviceView v, 
             reduceAdd4(out.strainDiagXy + a, g.xx, g.yy, g.zz, g.xy);
             reduceAdd2(out.strainXzYz + a, g.xz, g.yz);
         }
-        reduceAdd4(out.aceRho + a, own.x, own.y, own.z, sum.arho);
-        if constexpr (In::DiffusionType::kActive) atomicAdd(out.diffusion + a, sum.diffusion);
-        out.nearBoundary[a] = uint8_t(sum.nearBoundary);
+        reduceAdd4(out.aceRho + a, own.x, own.y, own.z, sum.arho + sum.diffusion);
+        if constexpr (kDiffusionApart<In>) {
+            if (out.mayTouchWall[a]) atomicAdd(out.diffusion + a, sum.diffusion);
+            out.nearBoundary[a] = uint8_t(sum.nearBoundary);
+        }
     }
     const float bVisc = blockMax(active ? sum.viscdt : 0.f);
     if (threadIdx.x == 0) atomicMaxPositive(&stats[1], bVisc);
@@ -330,10 +359,13 @@ __global__ void __launch_bounds__(kBlock) finishForces(In in, uint32_t n, uint32
         sums.aceRho[i] = make_float4(0.f, 0.f, 0.f, 0.f);
         InteractionSums s;
         s.ace = Vec3f{t.x, t.y, t.z};
-        s.arho = t.w;
-        if constexpr (In::DiffusionType::kActive) {
-            s.diffusion = sums.diffusion[i];
-            sums.diffusion[i] = 0.f;
+        s.arho = t.w;  // with the diffusion share, which is also apart where a wall may be near
+        if constexpr (kDiffusionApart<In>) {
+            if (i >= nb && sums.mayTouchWall[i]) {
+                s.diffusion = sums.diffusion[i];
+                s.arho -= s.diffusion;
+                sums.diffusion[i] = 0.f;
+            }
         }
         StrainRate g;
         if constexpr (kSps) {
@@ -344,7 +376,7 @@ __global__ void __launch_bounds__(kBlock) finishForces(In in, uint32_t n, uint32
             g.xx = d.x, g.yy = d.y, g.zz = d.z, g.xy = d.w, g.xz = o.x, g.yz = o.y;
         }
         if (i >= nb) {
-            s.nearBoundary = sums.nearBoundary[i];
+            if constexpr (kDiffusionApart<In>) s.nearBoundary = sums.nearBoundary[i];
             const float4 v4 = velPress[i];
             myAce = sqrtf(norm2(s.ace));
             myVel = v4.x * v4.x + v4.y * v4.y + v4.z * v4.z;

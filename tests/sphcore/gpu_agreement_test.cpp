@@ -99,17 +99,17 @@ TEST(GpuAgreement, DamBreak3DCellsOf2h) {
     damBreak3D("DamBreak3DFull", 1);
 }
 
-// Without periodic sides or SPS the GPU evaluates each pair once for both particles; COAST_GPU_GATHER=1 runs the
-// pass that gathers each particle's own sums instead, which must agree as well.
+// Without periodic sides or SPS the GPU evaluates each pair once for both particles; COAST_GPU_PASS=gather runs
+// the pass that gathers each particle's own sums instead, which must agree as well.
 TEST(GpuAgreement, DamBreak3DGatherPass) {
     REQUIRE_GPU();
-    setenv("COAST_GPU_GATHER", "1", 1);
+    setenv("COAST_GPU_PASS", "gather", 1);
     damBreak3D("DamBreak3DGather", 0);
-    unsetenv("COAST_GPU_GATHER");
+    unsetenv("COAST_GPU_PASS");
 }
 
-TEST(GpuAgreement, DamBreak2DLaminarSpsSymplecticWendland) {
-    REQUIRE_GPU();
+// The 2-D dam break with laminar+SPS, Symplectic, Wendland, Molteni diffusion and Shepard every 30 steps.
+static void damBreak2DSps(const std::string& name) {
     const double dp = 0.01;
     test::BoxCase c(dp, true);
     c.tankWalls({0, 0, 0}, {1.6, 0, 0.6}, 2);
@@ -117,7 +117,21 @@ TEST(GpuAgreement, DamBreak2DLaminarSpsSymplecticWendland) {
     for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "2"}, {"Visco", "1e-6"},
                         {"DensityDT", "1"}, {"ShepardSteps", "30"}, {"TimeMax", "0.5"}, {"TimeOut", "0.5"}})
         c.parameter(k, v);
-    compareDamBreak(c, "DamBreak2DSps", 1000 * dp * dp);
+    compareDamBreak(c, name, 1000 * dp * dp);
+}
+
+TEST(GpuAgreement, DamBreak2DLaminarSpsSymplecticWendland) {
+    REQUIRE_GPU();
+    damBreak2DSps("DamBreak2DSps");
+}
+
+// With SPS the gather pass is the default; the mirrored pass (stress divergence and strain rate mirrored too)
+// must agree as well.
+TEST(GpuAgreement, DamBreak2DLaminarSpsMirroredPass) {
+    REQUIRE_GPU();
+    setenv("COAST_GPU_PASS", "mirror", 1);
+    damBreak2DSps("DamBreak2DSpsMirror");
+    unsetenv("COAST_GPU_PASS");
 }
 
 // Positions of a Part file's particles, indexed by particle id.
