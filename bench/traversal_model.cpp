@@ -28,6 +28,7 @@ struct Counts {
     double rows = 0, chunkChecks = 0, filterIters = 0, filterLaneWork = 0;
     double fluidEvalIters = 0, fluidEvalLaneWork = 0, boundaryEvalIters = 0;
     double candidates = 0, neighbours = 0, fluidFluidPairs = 0;
+    double flushedHits = 0, flushedDistinct = 0;  // fluid lanes' hits at the evaluations, and distinct neighbours
 };
 
 }  // namespace
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
     const int ownRow = g.twoD ? g.reach : g.reach * (2 * g.reach + 1) + g.reach;
     for (size_t w0 = mirror ? nb : 0; w0 < n; w0 += kLanes) {
         std::vector<int> count(kLanes, 0);
+        std::vector<uint32_t> held;  // the fluid lanes' hits since the last evaluation
         std::vector<bool> active(kLanes), fluid(kLanes);
         std::vector<RowSegments> around(kLanes);
         for (int l = 0; l < kLanes; ++l) {
@@ -86,6 +88,10 @@ int main(int argc, char** argv) {
             around[l] = RowSegments::around(g, pos[active[l] ? w0 + l : w0]);
         }
         auto flush = [&] {
+            c.flushedHits += double(held.size());
+            std::sort(held.begin(), held.end());
+            c.flushedDistinct += double(std::unique(held.begin(), held.end()) - held.begin());
+            held.clear();
             int fluidMax = 0, boundaryMax = 0;
             for (int l = 0; l < kLanes; ++l) {
                 if (fluid[l]) fluidMax = std::max(fluidMax, count[l]), c.fluidEvalLaneWork += count[l];
@@ -111,6 +117,7 @@ int main(int argc, char** argv) {
                         const bool hit = r2 > 1e-18 && r2 < support2;
                         count[l] += hit;
                         if (fluid[l]) c.candidates++, c.neighbours += hit, c.fluidFluidPairs += hit && b >= nb;
+                        if (fluid[l] && hit) held.push_back(b);
                     }
                     const int len = b0[l] < e ? int(e - b0[l]) : 0;
                     longest = std::max(longest, len);
@@ -151,4 +158,6 @@ int main(int argc, char** argv) {
                 c.filterIters / warps, 100 * c.filterLaneWork / (kLanes * c.filterIters), c.fluidEvalIters / warps,
                 100 * c.fluidEvalLaneWork / (kLanes * std::max(1.0, c.fluidEvalIters)));
     std::printf("warp instructions per step (model): %.3g\n", instr);
+    std::printf("distinct neighbours among a warp's hits at an evaluation: %.0f%% (what one reduction per neighbour "
+                "and evaluation would send)\n", 100 * c.flushedDistinct / std::max(1.0, c.flushedHits));
 }
