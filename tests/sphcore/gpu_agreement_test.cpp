@@ -108,6 +108,28 @@ TEST(GpuAgreement, DamBreak3DGatherPass) {
     unsetenv("COAST_GPU_PASS");
 }
 
+// A pass the backend does not know is refused by name before anything runs.
+TEST(GpuAgreement, UnknownPassIsRefused) {
+    REQUIRE_GPU();
+    const double dp = 0.02;
+    test::BoxCase c(dp, true);
+    c.tankWalls({0, 0, 0}, {0.4, 0, 0.3}, 2);
+    c.fluidBlock({dp, 0, dp}, {0.2, 0, 0.1});
+    parameters(c, "0.01", "0.01");
+    const std::string dir = test::scratchDir("gpu_unknown_pass").string();
+    const std::string base = c.write(dir, "UnknownPass");
+    setenv("COAST_GPU_PASS", "both", 1);
+    try {
+        run(base, dir + "/gpu", true);
+        ADD_FAILURE() << "COAST_GPU_PASS=both was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("COAST_GPU_PASS: expected gather or mirror, not 'both'"),
+                  std::string::npos)
+            << e.what();
+    }
+    unsetenv("COAST_GPU_PASS");
+}
+
 // The 2-D dam break with laminar+SPS, Symplectic, Wendland, Molteni diffusion and Shepard every 30 steps.
 static void damBreak2DSps(const std::string& name) {
     const double dp = 0.01;
