@@ -3,7 +3,7 @@
 # ../shared/reference/perf.md) and, with FOREST=DEF.xml, on a coastal-forest flume at dp 0.1 and 0.06 for a fixed
 # simulated time. Prints per run: particles, steps, ms per step, particle-steps/s, GPU memory, and the result
 # (dam break: front x; forest: bore front x and highest fluid z), so speed and result are read together.
-# Usage: [CELLMODE=half|full] [SIZES="dp:tmax ..."] [SPHCORE=binary] [BACKEND=-gpu|-cpu]
+# Usage: [CELLMODE=half|full|third] [CELLSPLITX=N] [SIZES="dp:tmax ..."] [SPHCORE=binary] [BACKEND=-gpu|-cpu]
 #        [FOREST=examples/forest_rectilinear/ForestRectilinear_Def.xml] [FOREST_DPS="0.1 0.06"] [FOREST_TMAX=1]
 #        gpu_bench.sh BIN_DIR WORK_DIR [CASE_GENERATOR]
 #   CASE_GENERATOR: "box" (default) or "gencase:DEF.xml"; a case already generated in WORK_DIR is reused.
@@ -18,7 +18,7 @@ row() { printf '%-10s %-8s %-10s %-7s %-10s %-12s %-9s %-10s %-9s\n' "$@"; }
 run() {
   rm -rf "$2"
   timeout "${COAST_BENCH_TIMEOUT:-300}" "$sph" $backend "$1" "$2" "-tmax:$3" "-tout:$3" \
-    ${CELLMODE:+-cellmode:$CELLMODE} > "$2.log" || { echo "$1: run failed or timed out" >&2; tail -3 "$2.log" >&2; return 1; }
+    ${CELLMODE:+-cellmode:$CELLMODE} ${CELLSPLITX:+-cellsplitx:$CELLSPLITX} > "$2.log" || { echo "$1: run failed or timed out" >&2; tail -3 "$2.log" >&2; return 1; }
   local log=$2.log np bpp
   np=$(grep -m1 '^Particles:' "$log" | awk '{print $2}')
   bpp=$(grep -m1 'memory per particle' "$log" | sed 's/.*memory per particle \([0-9]*\) bytes.*/\1/')

@@ -17,12 +17,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: traversal_model CASE [-cellmode:half|full] [-mirror]\n");
         return 2;
     }
-    int reach = 2;
+    int reach = 2, xSplit = 1;
     bool mirror = false;
     for (int k = 2; k < argc; ++k) {
         if (!std::strcmp(argv[k], "-cellmode:full")) reach = 1;
         else if (!std::strcmp(argv[k], "-cellmode:half")) reach = 2;
         else if (!std::strcmp(argv[k], "-mirror")) mirror = true;
+        else if (!std::strncmp(argv[k], "-xsplit:", 8)) xSplit = std::atoi(argv[k] + 8);
+        else if (!std::strncmp(argv[k], "-reach:", 7)) reach = std::atoi(argv[k] + 7);
         else {
             std::fprintf(stderr, "traversal_model: unknown option '%s' (expected -cellmode:half|full or -mirror)\n",
                          argv[k]);
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
     try {
         LoadedCase lc = loadCase(argv[1]);
         lc.config.cellReach = reach;
+        lc.config.cellSplitX = xSplit;
         const CellGrid g = makeSimulationGrid(lc.config);
         if (g.periodic()) {
             std::fprintf(stderr, "traversal_model: %s has periodic sides, which the model does not replay\n", argv[1]);

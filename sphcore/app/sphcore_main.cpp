@@ -23,7 +23,9 @@ const char* kHelp =
     "  -tout:T             output interval, overrides TimeOut\n"
     "  -partbegin:N dir    restart from Part_NNNN.bi4 in dir (or dir/data)\n"
     "  -sv:bi4,csv,vtk     also write data/PartCsv_NNNN.csv and vtks/PartVtk_NNNN.vtk\n"
-    "  -cellmode:half|full neighbour cells of side h or 2h (default: half on the GPU, full on the CPU)\n"
+    "  -cellmode:half|full|third\n"
+    "                      neighbour cells of side h, 2h or 2h/3 (default: half on the GPU, full on the CPU)\n"
+    "  -cellsplitx:N       cells N times finer along x, the rows' axis (default 1)\n"
     "  -h                  this help\n";
 
 }  // namespace
@@ -35,7 +37,7 @@ int main(int argc, char** argv) {
             std::fputs(kHelp, stdout);
             return 0;
         }
-        cl.checkKnown({"h", "help", "cpu", "gpu", "dirdataout", "tmax", "tout", "partbegin", "sv", "cellmode"});
+        cl.checkKnown({"h", "help", "cpu", "gpu", "dirdataout", "tmax", "tout", "partbegin", "sv", "cellmode", "cellsplitx"});
         // -dirdataout and -partbegin take the next word as their value.
         std::vector<std::string> pos;
         sph::RunOptions opt;
@@ -66,7 +68,12 @@ int main(int argc, char** argv) {
             } else if (a.name == "cellmode") {
                 if (a.value == "half" || a.value == "h") opt.cellReach = 2;
                 else if (a.value == "full" || a.value == "2h") opt.cellReach = 1;
-                else throw UsageError("-cellmode: expected half or full, not '" + a.value + "'");
+                else if (a.value == "third" || a.value == "2h/3") opt.cellReach = 3;
+                else throw UsageError("-cellmode: expected half, full or third, not '" + a.value + "'");
+            } else if (a.name == "cellsplitx") {
+                const long v = parseInt(a.value, "-cellsplitx");
+                if (v < 1 || v > 8) throw UsageError("-cellsplitx: expected 1 to 8, not '" + a.value + "'");
+                opt.cellSplitX = int(v);
             } else if (a.name == "cpu") {
                 opt.gpu = false;
             } else if (a.name == "sv") {

@@ -120,6 +120,7 @@ public:
 
     const char* name() const override { return name_.c_str(); }
 
+    size_t bytesForCells() const override { return size_t(nkeys_ + 1) * sizeof(uint32_t); }
     size_t bytesPerParticle() const override {
         const size_t state = sizeof(uint32_t) + (symplectic_ ? 2 : 1) * sizeof(Vec3d) + 2 * sizeof(Vec3f) + 2 * sizeof(float);
         return 2 * state                                                      // state + sort copies

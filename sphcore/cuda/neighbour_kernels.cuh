@@ -278,7 +278,8 @@ __global__ void markMayTouchWall(DeviceView v, uint8_t* flag) {
     bool any = false;
     for (int z = max(cz - R, 0); z <= min(cz + R, g.nz - 1); ++z)
         for (int y = g.twoD ? 0 : max(cy - R, 0); y <= (g.twoD ? 0 : min(cy + R, g.ny - 1)); ++y)
-            any |= v.start[g.cellIndex(min(cx + R, g.nx - 1), y, z) + 1] > v.start[g.cellIndex(max(cx - R, 0), y, z)];
+            any |= v.start[g.cellIndex(min(cx + g.reachX, g.nx - 1), y, z) + 1] >
+                   v.start[g.cellIndex(max(cx - g.reachX, 0), y, z)];
     flag[i] = uint8_t(any);
 }
 

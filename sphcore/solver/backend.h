@@ -35,6 +35,8 @@ public:
     virtual void toHostForOutput() { toHost(); }
     virtual void fromHost() = 0;
     virtual size_t bytesPerParticle() const = 0;
+    // What the cell grid holds whatever the particle count (the cells' first particles).
+    virtual size_t bytesForCells() const = 0;
 };
 
 }  // namespace coast::sph

@@ -12,6 +12,8 @@ struct CellGrid {
     Vec3d side{1, 1, 1};  // cell side, per axis
     int nx = 1, ny = 1, nz = 1;
     int reach = 1;        // cells searched on each side of a particle's own (1: side 2h, 2: side h)
+    int reachX = 1;       // the same along x, whose cells may be finer: a row's cells are contiguous, so finer
+                          // x cells trim each row's ends closer to the support at no cost in rows
     double support = 0;   // kernel support 2h, to skip cells that no neighbour can be in
     bool twoD = false;
     bool perX = false, perY = false, perZ = false;
@@ -51,7 +53,8 @@ struct PeriodicAxes {
 
 // Cell side support/reach; along periodic axes the side is stretched so that a whole number of cells
 // fills the period (at least 2 reach + 1, so that the cells searched around a particle are distinct).
+// With xSplit > 1 the cells are xSplit times finer along x (reachX = reach * xSplit).
 CellGrid makeCellGrid(const Vec3d& domainMin, const Vec3d& domainMax, double support, int reach, bool twoD,
-                      PeriodicAxes periodic = {});
+                      PeriodicAxes periodic = {}, int xSplit = 1);
 
 }  // namespace coast::sph

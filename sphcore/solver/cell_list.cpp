@@ -7,21 +7,25 @@
 
 namespace coast::sph {
 
-CellGrid makeCellGrid(const Vec3d& dmin, const Vec3d& dmax, double support, int reach, bool twoD, PeriodicAxes per) {
+CellGrid makeCellGrid(const Vec3d& dmin, const Vec3d& dmax, double support, int reach, bool twoD, PeriodicAxes per,
+                      int xSplit) {
     if (reach < 1) throw std::runtime_error("cell grid: reach must be at least 1");
+    if (xSplit < 1) throw std::runtime_error("cell grid: xSplit must be at least 1");
     CellGrid g;
     g.min = dmin;
     g.twoD = twoD;
     g.reach = reach;
+    g.reachX = reach * xSplit;
     g.support = support;
-    const double cellSize = support / reach;
-    auto axis = [&](double lo, double hi, bool periodic, int& n, double& inv, double& side, double& period) {
+    auto axis = [&](double lo, double hi, bool periodic, int& n, double& inv, double& side, double& period,
+                    int axisReach) {
+        const double cellSize = support / axisReach;
         double len = hi - lo;
         if (periodic) {
             n = int(std::floor(len / cellSize));
-            if (n < 2 * reach + 1)
+            if (n < 2 * axisReach + 1)
                 throw std::runtime_error("periodic axis of length " + std::to_string(len) +
-                                         " m is shorter than " + std::to_string(2 * reach + 1) + " cells of " +
+                                         " m is shorter than " + std::to_string(2 * axisReach + 1) + " cells of " +
                                          std::to_string(cellSize) + " m");
             inv = n / len;
             side = len / n;
@@ -32,10 +36,10 @@ CellGrid makeCellGrid(const Vec3d& dmin, const Vec3d& dmax, double support, int 
             side = cellSize;
         }
     };
-    axis(dmin.x, dmax.x, per.x, g.nx, g.inv.x, g.side.x, g.period.x);
-    axis(dmin.z, dmax.z, per.z, g.nz, g.inv.z, g.side.z, g.period.z);
-    if (twoD) { g.ny = 1; g.inv.y = 1.0 / cellSize; g.side.y = cellSize; }
-    else axis(dmin.y, dmax.y, per.y, g.ny, g.inv.y, g.side.y, g.period.y);
+    axis(dmin.x, dmax.x, per.x, g.nx, g.inv.x, g.side.x, g.period.x, g.reachX);
+    axis(dmin.z, dmax.z, per.z, g.nz, g.inv.z, g.side.z, g.period.z, reach);
+    if (twoD) { g.ny = 1; g.inv.y = reach / support; g.side.y = support / reach; }
+    else axis(dmin.y, dmax.y, per.y, g.ny, g.inv.y, g.side.y, g.period.y, reach);
     g.perX = per.x;
     g.perY = per.y && !twoD;
     g.perZ = per.z;

@@ -17,6 +17,8 @@ size_t CpuBackend::bytesPerParticle() const {
            + 2 * sizeof(uint32_t);                                                      // cell sort
 }
 
+size_t CpuBackend::bytesForCells() const { return 3 * (cells_.cellCount() + 1) * sizeof(uint32_t); }
+
 ForceStats CpuBackend::computeForces() {
     cells_.sortParticles(s_);
     ForceStats st = eval_->compute(s_, cells_, f_);

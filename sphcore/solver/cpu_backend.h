@@ -24,6 +24,7 @@ public:
     void toHost() override {}
     void fromHost() override {}
     size_t bytesPerParticle() const override;
+    size_t bytesForCells() const override;
     const CellList& cells() const { return cells_; }
 
 private:

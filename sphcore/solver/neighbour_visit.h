@@ -61,8 +61,8 @@ struct RowSegments {
         const float sx = float(g.side.x);
         auto reaches = [&](int d) { const float gx = cellGap(ox, d, sx); return gx * gx < rem; };
         int kLo = 0, kHi = 0;
-        while (kLo < g.reach && reaches(-(kLo + 1))) ++kLo;
-        while (kHi < g.reach && reaches(kHi + 1)) ++kHi;
+        while (kLo < g.reachX && reaches(-(kLo + 1))) ++kLo;
+        while (kHi < g.reachX && reaches(kHi + 1)) ++kHi;
         const int x0 = cx - kLo, x1 = cx + kHi;
         if (part == 0) {
             w[0] = 0;

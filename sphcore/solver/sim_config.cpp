@@ -54,7 +54,7 @@ ExclusionLimits exclusionLimits(const SimConfig& c) {
 
 CellGrid makeSimulationGrid(const SimConfig& c) {
     return makeCellGrid({c.mapMin[0], c.mapMin[1], c.mapMin[2]}, {c.mapMax[0], c.mapMax[1], c.mapMax[2]}, 2 * c.h,
-                        c.cellReach, c.twoD, c.periodic);
+                        c.cellReach, c.twoD, c.periodic, c.cellSplitX);
 }
 
 int periodicMode(const PeriodicAxes& p) { return (p.x ? 1 : 0) + (p.y ? 2 : 0) + (p.z ? 4 : 0); }

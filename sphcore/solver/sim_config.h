@@ -39,6 +39,7 @@ struct SimConfig {
     Double3 mapMin{}, mapMax{};  // simulation domain
     PeriodicAxes periodic;       // from XPeriodicIncY/Z, YPeriodicIncX/Z, ZPeriodicIncX/Y, XYPeriodic, ...
     int cellReach = 1;           // cells of side 2h/cellReach: 1 = DualSPHysics's "full" (2h), 2 = "half" (h)
+    int cellSplitX = 1;          // cells cellSplitX times finer along x (see CellGrid::reachX)
     std::vector<std::string> warnings;
 };
 

@@ -16,6 +16,7 @@ namespace {
 
 const char* kAppName = "CoastSPH sphcore v0.1 (CPU)";
 
+const char* cellModeName(int reach) { return reach == 1 ? "full" : (reach == 2 ? "half" : "third"); }
 std::string kernelName(KernelKind k) { return k == KernelKind::CubicSpline ? "CubicSpline" : "Wendland"; }
 std::string viscoName(ViscoKind v) {
     return v == ViscoKind::Artificial ? "Artificial" : v == ViscoKind::Laminar ? "Laminar" : "Laminar+SPS";
@@ -38,6 +39,7 @@ Simulation::Simulation(RunOptions opt)
     if (opt_.tout > 0) c_.timeOut = opt_.tout;
     // Cells of h suit the GPU (fewer candidates per lane), cells of 2h the CPU (fewer rows per particle).
     c_.cellReach = opt_.cellReach > 0 ? opt_.cellReach : (opt_.gpu ? 2 : 1);
+    c_.cellSplitX = opt_.cellSplitX > 0 ? opt_.cellSplitX : 1;
     if (c_.timeOut <= 0) throw UsageError("TimeOut must be positive");
     std::filesystem::create_directories(opt_.outDir);
     log_ = std::make_unique<RunLog>(opt_.outDir + "/Run.out");
@@ -124,10 +126,12 @@ RunSummary Simulation::run() {
              c_.step == StepKind::Verlet ? ("(" + std::to_string(c_.verletSteps) + ")").c_str() : "", c_.shepardSteps);
     L.printf("Dp=%g  H=%.9g  B=%.9g  Cs0=%.9g  DtIni=%.6g  DtMin=%.6g  CFL=%g", c_.dp, c_.h, c_.b, c_.cs0, c_.dtIni,
              c_.dtMin, c_.cfl);
-    L.printf("Domain: (%g, %g, %g) - (%g, %g, %g)  cell size %s (-cellmode:%s)", c_.mapMin[0], c_.mapMin[1],
-             c_.mapMin[2], c_.mapMax[0], c_.mapMax[1], c_.mapMax[2], c_.cellReach == 1 ? "2h" : "h",
-             c_.cellReach == 1 ? "full" : "half");
-    L.printf("Backend: %s  memory per particle %zu bytes", backend_->name(), backend_->bytesPerParticle());
+    const std::string splitX = c_.cellSplitX > 1 ? ", " + std::to_string(c_.cellSplitX) + " times finer along x" : "";
+    L.printf("Domain: (%g, %g, %g) - (%g, %g, %g)  cell size %s (-cellmode:%s)%s", c_.mapMin[0], c_.mapMin[1],
+             c_.mapMin[2], c_.mapMax[0], c_.mapMax[1], c_.mapMax[2],
+             c_.cellReach == 1 ? "2h" : (c_.cellReach == 2 ? "h" : "2h/3"), cellModeName(c_.cellReach), splitX.c_str());
+    L.printf("Backend: %s  memory per particle %zu bytes, cells %.1f MB", backend_->name(), backend_->bytesPerParticle(),
+             double(backend_->bytesForCells()) / 1e6);
     L.printf("TimeMax=%g  TimeOut=%g", c_.timeMax, c_.timeOut);
     for (const auto& m : lc_.motion.describe()) L.line("Motion: " + m);
     for (const auto& w : c_.warnings) L.warning(w);

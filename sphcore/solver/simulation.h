@@ -20,7 +20,8 @@ struct RunOptions {
     bool saveVtk = false;  // -sv:vtk, into outdir/vtks
     bool gpu = false;
     int gpuId = 0;
-    int cellReach = 0;  // -cellmode: 1 full (cells of 2h), 2 half (cells of h); 0 = the default
+    int cellReach = 0;   // -cellmode: 1 full (cells of 2h), 2 half (cells of h), 3 third (2h/3); 0 = the default
+    int cellSplitX = 0;  // -cellsplitx: cells that many times finer along x; 0 = the default
 };
 
 struct RunSummary {

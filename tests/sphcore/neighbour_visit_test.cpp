@@ -20,6 +20,7 @@ struct Setup {
     int reach;
     bool twoD;
     PeriodicAxes per;
+    int xSplit = 1;
 };
 
 // (particle, image shift in micrometres per axis) pairs found for particle a.
@@ -31,7 +32,11 @@ std::tuple<uint32_t, long long, long long, long long> key(uint32_t b, const Vec3
 void checkTraversal(const Setup& su) {
     const Vec3d lo{0, 0, 0}, hi{1.0, su.twoD ? 0.0 : 0.8, 0.6};
     const double support = 0.13;
-    CellGrid g = makeCellGrid(lo, hi, support, su.reach, su.twoD, su.per);
+    CellGrid g = makeCellGrid(lo, hi, support, su.reach, su.twoD, su.per, su.xSplit);
+    ASSERT_EQ(g.reachX, su.reach * su.xSplit);
+    if (!su.per.x) {
+        ASSERT_NEAR(g.side.x * g.reachX, support, 1e-12);
+    }
     ParticleState s;
     const size_t n = 3000, nb = 900;
     s.resize(n);
@@ -93,6 +98,16 @@ void checkTraversal(const Setup& su) {
 TEST(NeighbourVisit, CellsOf2hFindExactlyTheNeighbours) { checkTraversal({"3-D, cells of 2h", 1, false, {}}); }
 TEST(NeighbourVisit, CellsOfHFindExactlyTheNeighbours) { checkTraversal({"3-D, cells of h", 2, false, {}}); }
 TEST(NeighbourVisit, CellsOfTwoThirdsHFindExactlyTheNeighbours) { checkTraversal({"3-D, cells of 2h/3", 3, false, {}}); }
+TEST(NeighbourVisit, CellsFinerAlongXFindExactlyTheNeighbours) {
+    checkTraversal({"3-D, cells of h, x split in 2", 2, false, {}, 2});
+    checkTraversal({"3-D, cells of 2h/3, x split in 2", 3, false, {}, 2});
+    checkTraversal({"3-D, cells of 2h, x split in 3", 1, false, {}, 3});
+    checkTraversal({"2-D, cells of h, x split in 2", 2, true, {}, 2});
+    checkTraversal({"periodic x and y, cells of h, x split in 2", 2, false, {true, true, false}, 2});
+    PeriodicAxes xOnly{true, false, false};
+    xOnly.incX = {0, 0.17, -0.05};
+    checkTraversal({"periodic x with increments, cells of h, x split in 2", 2, false, xOnly, 2});
+}
 TEST(NeighbourVisit, TwoDimensionalCells) {
     checkTraversal({"2-D, cells of 2h", 1, true, {}});
     checkTraversal({"2-D, cells of h", 2, true, {}});

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 
 #include "solver/cell_grid.h"
 #include "traversal_model.h"
@@ -46,14 +47,14 @@ TEST(TraversalModel, FindsEveryNeighbourAndTheMirroredPassEachFluidPairOnce) {
             (b >= nb ? fluidFluid : fluidWall)++;
         }
     ASSERT_GT(fluidWall, 0);
-    for (int reach : {1, 2}) {
-        const CellGrid g = makeCellGrid({-1, -1, -1}, {17, 13, 13}, support, reach, false);
+    for (auto [reach, xSplit] : {std::pair{1, 1}, std::pair{2, 1}, std::pair{3, 2}}) {
+        const CellGrid g = makeCellGrid({-1, -1, -1}, {17, 13, 13}, support, reach, false, {}, xSplit);
         const model::TraversalCounts gather = model::countTraversal(g, s, false);
         const model::TraversalCounts mirror = model::countTraversal(g, s, true);
-        EXPECT_EQ(gather.neighbours, neighbours) << "reach " << reach;
-        EXPECT_EQ(gather.fluidFluidPairs, fluidFluid) << "reach " << reach;
-        EXPECT_EQ(mirror.fluidFluidPairs * 2, fluidFluid) << "reach " << reach;
-        EXPECT_EQ(mirror.neighbours, fluidWall + fluidFluid / 2) << "reach " << reach;
+        EXPECT_EQ(gather.neighbours, neighbours) << "reach " << reach << ", x split " << xSplit;
+        EXPECT_EQ(gather.fluidFluidPairs, fluidFluid) << "reach " << reach << ", x split " << xSplit;
+        EXPECT_EQ(mirror.fluidFluidPairs * 2, fluidFluid) << "reach " << reach << ", x split " << xSplit;
+        EXPECT_EQ(mirror.neighbours, fluidWall + fluidFluid / 2) << "reach " << reach << ", x split " << xSplit;
         EXPECT_GE(gather.candidates, gather.neighbours);
         EXPECT_LT(mirror.warpInstructions(true), gather.warpInstructions(false));
     }
