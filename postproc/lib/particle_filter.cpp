@@ -42,14 +42,7 @@ void ParticleFilter::select(const PartSnapshot& s, const CaseBlocks& blocks, std
     reserveLarge(keep, n);
     BlockLookup lookup(blocks);
     for (size_t i = 0; i < n; ++i) {
-        const uint32_t id = s.idp[i];
-        if (!types_[static_cast<size_t>(lookup.typeOf(id))]) continue;
-        if (mks_ && !mks_->count(lookup.mkOf(id))) continue;
-        if (hasBox_) {
-            const double* p = &s.pos[3 * i];
-            if (p[0] < min_[0] || p[1] < min_[1] || p[2] < min_[2] || p[0] > max_[0] || p[1] > max_[1] || p[2] > max_[2])
-                continue;
-        }
+        if (!keeps(lookup, s.idp[i], &s.pos[3 * i])) continue;
         keep.push_back(static_cast<uint32_t>(i));
     }
 }

@@ -23,6 +23,14 @@ public:
 
     // Indices into the snapshot of the particles kept, in file order.
     void select(const PartSnapshot& s, const CaseBlocks& blocks, std::vector<uint32_t>& keep) const;
+    // Whether the particle of id `id` at p (3 coordinates) is kept: one particle of select, for passes
+    // that ask only about the few particles they can use.
+    bool keeps(BlockLookup& lookup, uint32_t id, const double* p) const {
+        if (!types_[static_cast<size_t>(lookup.typeOf(id))]) return false;
+        if (mks_ && !mks_->count(lookup.mkOf(id))) return false;
+        return !hasBox_ || !(p[0] < min_[0] || p[1] < min_[1] || p[2] < min_[2] || p[0] > max_[0] || p[1] > max_[1] ||
+                             p[2] > max_[2]);
+    }
 
 private:
     std::array<bool, 4> types_{true, true, true, true};  // by ParticleType
