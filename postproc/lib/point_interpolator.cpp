@@ -43,26 +43,30 @@ KernelSums PointInterpolator::sums(const std::array<double, 3>& p) const {
     return s;
 }
 
-PointValues PointInterpolator::values(const std::array<double, 3>& p) const {
-    const KernelSums s = sums(p);
+PointValues shepardValues(const KernelSums& s, const InterpolationSettings& set) {
     PointValues v;
     v.kernelSum = s.kernelSum;
-    v.valid = s.kernelSum >= set_.kcLimit && s.kernelSum > 0;
+    v.valid = s.kernelSum >= set.kcLimit && s.kernelSum > 0;
     if (v.valid) {
         for (int k = 0; k < 3; ++k) v.vel[k] = s.vel[k] / s.kernelSum;
         v.velMag = s.velMag / s.kernelSum;
         v.rhop = s.rhop / s.kernelSum;
         v.press = s.press / s.kernelSum;
-        if (set_.correction == Correction::Linear) linearFit(p, v);
-    } else if (set_.useDummy) {
-        v.vel = {set_.dummy, set_.dummy, set_.dummy};
-        v.velMag = v.rhop = v.press = set_.dummy;
+    } else if (set.useDummy) {
+        v.vel = {set.dummy, set.dummy, set.dummy};
+        v.velMag = v.rhop = v.press = set.dummy;
     } else {
         v.vel = s.vel;
         v.velMag = s.velMag;
         v.rhop = s.rhop;
         v.press = s.press;
     }
+    return v;
+}
+
+PointValues PointInterpolator::values(const std::array<double, 3>& p) const {
+    PointValues v = shepardValues(sums(p), set_);
+    if (v.valid && set_.correction == Correction::Linear) linearFit(p, v);
     return v;
 }
 

@@ -43,6 +43,10 @@ struct InterpolationSettings {
     bool pressure = true;     // false: pressures are neither computed nor interpolated (press stays 0)
 };
 
+// The Shepard-corrected values of one point's sums, or the dummy (or the raw sums) below the limit;
+// shared by the gather (PointInterpolator) and the scatter (ScatterInterpolator) paths.
+PointValues shepardValues(const KernelSums& s, const InterpolationSettings& set);
+
 class PointInterpolator {
 public:
     PointInterpolator(SphKernel kernel, InterpolationSettings s) : kernel_(kernel), set_(s) {}
@@ -60,9 +64,6 @@ public:
 private:
     bool linearFit(const std::array<double, 3>& p, PointValues& v) const;
 
-public:
-
-private:
     SphKernel kernel_;
     InterpolationSettings set_;
     const PartSnapshot* snap_ = nullptr;
