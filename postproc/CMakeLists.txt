@@ -19,6 +19,9 @@ add_library(coast_postproc STATIC
   lib/sph_kernel.cpp
   lib/cell_grid.cpp
   lib/point_interpolator.cpp
+  lib/point_bins.cpp
+  lib/scatter_interpolator.cpp
+  lib/parallel_tasks.cpp
   lib/measure_points.cpp
   lib/measure_vars.cpp
   lib/measure_csv_writer.cpp

@@ -8,6 +8,7 @@ add_executable(coast_postproc_tests
   partvtk_test.cpp
   measure_points_test.cpp
   interpolation_test.cpp
+  scatter_interpolation_test.cpp
   measuretool_test.cpp
   runup_test.cpp
   isosurface_test.cpp

@@ -1,0 +1,65 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace coast::post {
+
+// Fixed query points binned by cells, so that a particle finds the few points within `reach` of it with
+// one lookup: each cell lists every point closer than `reach` to some position in the cell (a superset of
+// a particle's points: callers still test the distance). Built once for points that do not move.
+class PointBins {
+public:
+    static constexpr int64_t kMaxCells = int64_t(1) << 22;  // beyond, cells grow (sparse gauges far apart)
+
+    PointBins() = default;
+    PointBins(const PointBins&) = delete;  // its lookup points into its own lists
+    PointBins& operator=(const PointBins&) = delete;
+    PointBins(PointBins&&) = default;  // a moved vector keeps its storage: the lookup stays valid
+    PointBins& operator=(PointBins&&) = default;
+
+    // Non-finite points are listed in no cell (they see no particle). Cells of reach / cellsPerReach: the
+    // smaller, the fewer candidates per particle (2.2 M for the bench's 5,000 points with 2, 1.7 M with 3,
+    // 1.4 M with 4) but the more cells to look up; 3 measured fastest.
+    void build(const std::vector<std::array<double, 3>>& points, double reach, int cellsPerReach = 3);
+
+    // Where a position's list is: plain values and pointers, to copy into a hot loop's locals.
+    struct Lookup {
+        std::array<double, 3> origin{}, extent{};  // extent: the cells per axis, as doubles for the bounds test
+        std::array<int64_t, 3> dims{};
+        double inverseSize = 0;
+        const uint32_t* begin = nullptr;  // per cell, its first entry in list (cells+1)
+        const uint32_t* list = nullptr;
+
+        // The points possibly within reach of p (3 coordinates); empty outside the cells (and for NaN).
+        std::span<const uint32_t> near(const double* p) const {
+            int64_t c[3];
+            for (int k = 0; k < 3; ++k) {
+                const double f = (p[k] - origin[k]) * inverseSize;
+                if (!(f >= 0 && f < extent[k])) return {};
+                c[k] = static_cast<int64_t>(f);
+            }
+            const size_t cell = size_t((c[2] * dims[1] + c[1]) * dims[0] + c[0]);
+            return {list + begin[cell], list + begin[cell + 1]};
+        }
+    };
+    Lookup lookup() const { return lookup_; }
+    std::span<const uint32_t> near(const double* p) const { return lookup_.near(p); }
+
+    const std::vector<std::array<double, 3>>& points() const { return points_; }
+    double reach() const { return reach_; }
+    double cellSize() const { return size_; }
+    size_t cells() const { return begin_.empty() ? 0 : begin_.size() - 1; }
+    size_t entries() const { return list_.size(); }
+
+private:
+    std::vector<std::array<double, 3>> points_;
+    double reach_ = 0, size_ = 0;
+    Lookup lookup_;
+    std::vector<uint32_t> begin_;  // per cell, its first entry in list_ (size cells+1)
+    std::vector<uint32_t> list_;   // point indices by cell, ascending within a cell
+    std::vector<uint32_t> fill_;   // build's cursor per cell, kept: moving points rebuild every part
+};
+
+}  // namespace coast::post
