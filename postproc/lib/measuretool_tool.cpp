@@ -18,6 +18,7 @@
 #include "particle_filter.h"
 #include "point_interpolator.h"
 #include "progress.h"
+#include "scatter_interpolator.h"
 #include "tool_options.h"
 #include "water_elevation.h"
 
@@ -137,6 +138,10 @@ int run(const ToolOptions& opt) {
     const SphKernel kernel(kind, first.info.h, twoD);
     set.pressure = std::find(keys.begin(), keys.end(), "press") != keys.end();  // else no pow per particle
     PointInterpolator interp(kernel, set);  // one for every part: its grid and buffers are reused
+    // Shepard values at the points alone (the common case) take one pass over each part's particles; the
+    // elevation's bisection and the linear fit query anywhere, so they keep the cell grid of the particles.
+    const bool scatter = set.correction == Correction::Shepard && !elevation;
+    ScatterInterpolator scatterer(kernel, set);
 
     std::vector<MeasureSeries> tables;
     for (const auto& k : keys) {
@@ -170,26 +175,34 @@ int run(const ToolOptions& opt) {
                                                                          " form another number of elevation columns");
             }
         }
-        reach.clear();  // the points and, for the elevation's bisection, each column's whole height
-        for (const auto& p : points) reach.push_back({p, p});
-        for (const auto& c : columns) reach.push_back({{c.x, c.y, c.z.front()}, {c.x, c.y, c.z.back()}});
-        // Only the particles within a support of the reach's bounding box can enter a sum: with gauges that
-        // is a few thousand of millions, and the masses, the cells and the binning then cost next to nothing.
-        if (reach.empty()) {
-            filter.select(snap, blocks, members);
+        size_t used = 0;
+        if (scatter) {
+            scatterer.setPoints(points);  // binned once, or again when they moved
+            scatterer.measure(snap, filter, blocks, values);
+            used = scatterer.particlesUsed();
         } else {
-            const QueryBox near = grownBounds(reach, kernel.support());
-            filter.within(near.lo, near.hi).select(snap, blocks, members);
-        }
-        resizeLarge(mass, snap.size());
-        BlockLookup lookup(blocks);
-        for (uint32_t i : members)
-            mass[i] = static_cast<float>(isBoundary(lookup.typeOf(snap.idp[i])) ? snap.info.massBound : snap.info.massFluid);
-        interp.setParticles(snap, members, mass, &reach);  // bins only the particles near them
-        const long np = static_cast<long>(points.size());
-        // A few gauges are measured on this thread (see CellGrid::kParallelMembers).
+            reach.clear();  // the points and, for the elevation's bisection, each column's whole height
+            for (const auto& p : points) reach.push_back({p, p});
+            for (const auto& c : columns) reach.push_back({{c.x, c.y, c.z.front()}, {c.x, c.y, c.z.back()}});
+            // Only the particles within a support of the reach's bounding box can enter a sum: with gauges that
+            // is a few thousand of millions, and the masses, the cells and the binning then cost next to nothing.
+            if (reach.empty()) {
+                filter.select(snap, blocks, members);
+            } else {
+                const QueryBox near = grownBounds(reach, kernel.support());
+                filter.within(near.lo, near.hi).select(snap, blocks, members);
+            }
+            resizeLarge(mass, snap.size());
+            BlockLookup lookup(blocks);
+            for (uint32_t i : members)
+                mass[i] = static_cast<float>(isBoundary(lookup.typeOf(snap.idp[i])) ? snap.info.massBound : snap.info.massFluid);
+            interp.setParticles(snap, members, mass, &reach);  // bins only the particles near them
+            const long np = static_cast<long>(points.size());
+            // A few gauges are measured on this thread (see CellGrid::kParallelMembers).
 #pragma omp parallel for schedule(dynamic, 64) if (np >= 256)
-        for (long i = 0; i < np; ++i) values[i] = interp.values(points[i]);
+            for (long i = 0; i < np; ++i) values[i] = interp.values(points[i]);
+            used = members.size();
+        }
         PointCloud cloud;
         for (size_t t = 0; t < tables.size(); ++t) {
             const MeasureVar& mv = measureVar(keys[t]);
@@ -212,7 +225,7 @@ int run(const ToolOptions& opt) {
             writeLegacyVtk(f, cloud);
             outputs.add(f);
         }
-        progress.step(ip + 1, partFileName(parts[ip].cpart) + ", " + std::to_string(members.size()) + " particles used");
+        progress.step(ip + 1, partFileName(parts[ip].cpart) + ", " + std::to_string(used) + " particles used");
     }
     if (!csvPath.empty()) {
         for (const auto& t : tables) {
