@@ -25,6 +25,7 @@ add_library(coast_postproc STATIC
   lib/measure_points.cpp
   lib/measure_vars.cpp
   lib/measure_csv_writer.cpp
+  lib/percent_g.cpp
   lib/water_elevation.cpp
   lib/measuretool_tool.cpp
   lib/slope_plane.cpp

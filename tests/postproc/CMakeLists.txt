@@ -9,6 +9,7 @@ add_executable(coast_postproc_tests
   measure_points_test.cpp
   interpolation_test.cpp
   scatter_interpolation_test.cpp
+  percent_g_test.cpp
   measuretool_test.cpp
   runup_test.cpp
   isosurface_test.cpp
