@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "coast/error.h"
+#include "large_buffer.h"
 
 namespace coast::post {
 
@@ -28,10 +29,13 @@ void PointBins::build(const std::vector<std::array<double, 3>>& points, double r
                 hi[k] = std::max(hi[k], q[k]);
             }
         }
-    begin_.assign(1, 0);
+    begin_.assign(2, 0);  // without points: one cell with an empty list, where every position lands
     list_.clear();
-    lookup_ = Lookup{};  // no cell: near() finds nothing
+    lookup_ = Lookup{};
+    lookup_.extent = {1, 1, 1};
+    lookup_.dims = {1, 1, 1};
     lookup_.begin = begin_.data();
+    lookup_.list = list_.data();
     if (!any) return;
     if (cellsPerReach < 1) throw UsageError("point bins: cellsPerReach must be at least 1");
     size_ = reach / cellsPerReach;
@@ -81,7 +85,8 @@ void PointBins::build(const std::vector<std::array<double, 3>>& points, double r
                     if (dyz + d2[0][size_t(x - c0[0])] < limit) f(row + size_t(x));
             }
     };
-    begin_.assign(static_cast<size_t>(cells) + 1, 0);
+    resizeLarge(begin_, static_cast<size_t>(cells) + 1);  // megabytes: fresh pages' faults cost on a VM
+    std::fill(begin_.begin(), begin_.end(), 0u);
     for (const auto& q : points)
         if (finite(q)) forCellsOf(q, [&](size_t c) { ++begin_[c + 1]; });
     for (size_t c = 1; c < begin_.size(); ++c) {
@@ -89,8 +94,9 @@ void PointBins::build(const std::vector<std::array<double, 3>>& points, double r
             throw UsageError("point bins: too many points per cell (points far denser than the particles?)");
         begin_[c] += begin_[c - 1];
     }
-    list_.resize(begin_.back());
-    fill_.assign(begin_.begin(), begin_.end() - 1);
+    resizeLarge(list_, begin_.back());
+    resizeLarge(fill_, begin_.size() - 1);
+    std::copy(begin_.begin(), begin_.end() - 1, fill_.begin());
     for (size_t i = 0; i < points.size(); ++i)
         if (finite(points[i])) forCellsOf(points[i], [&](size_t c) { list_[fill_[c]++] = static_cast<uint32_t>(i); });
     lookup_.origin = origin;

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -32,14 +33,13 @@ public:
         const uint32_t* begin = nullptr;  // per cell, its first entry in list (cells+1)
         const uint32_t* list = nullptr;
 
-        // The points possibly within reach of p (3 coordinates); empty outside the cells (and for NaN).
+        // The points possibly within reach of p (3 coordinates); empty outside the points' reach (and for
+        // NaN). Without a branch: a position beyond the grid is clamped into its outer layer of cells, whose
+        // lists are empty (the grid has a cell of margin beyond the reach), and max(0, NaN) is 0.
         std::span<const uint32_t> near(const double* p) const {
             int64_t c[3];
-            for (int k = 0; k < 3; ++k) {
-                const double f = (p[k] - origin[k]) * inverseSize;
-                if (!(f >= 0 && f < extent[k])) return {};
-                c[k] = static_cast<int64_t>(f);
-            }
+            for (int k = 0; k < 3; ++k)
+                c[k] = static_cast<int64_t>(std::min(std::max(0.0, (p[k] - origin[k]) * inverseSize), extent[k] - 1));
             const size_t cell = size_t((c[2] * dims[1] + c[1]) * dims[0] + c[0]);
             return {list + begin[cell], list + begin[cell + 1]};
         }

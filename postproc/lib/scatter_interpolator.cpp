@@ -10,12 +10,15 @@ namespace coast::post {
 
 namespace {
 
-// One range of particles scattered into its own sums.
+// One range of particles scattered into its own sums, in two steps through a small buffer: the pairs
+// (particle, point) within the support, listed without a branch per candidate, then their terms. A loop
+// over each particle's hits mispredicted its count about once a particle, which cost more than the terms.
 class RangeScatter {
 public:
     RangeScatter(const PartSnapshot& snap, const PointBins& bins, const SphKernel& kernel, bool pressure, KernelSums* acc)
         : bins_(bins.lookup()), pts_(bins.points().data()), kernel_(kernel), eos_(EquationOfState::of(snap.info)),
-          r2_(kernel.support() * kernel.support()), pressure_(pressure), acc_(acc) {}
+          r2_(kernel.support() * kernel.support()), vel_(snap.vel.data()), rhop_(snap.rhop.data()), pressure_(pressure),
+          acc_(acc) {}
 
     // Returns the number of particles that entered some sum.
     size_t run(const PartSnapshot& snap, const ParticleFilter& filter, const CaseBlocks& blocks, size_t i0, size_t i1) {
@@ -23,65 +26,77 @@ public:
         const float massBound = static_cast<float>(snap.info.massBound), massFluid = static_cast<float>(snap.info.massFluid);
         const uint32_t* idp = snap.idp.data();
         const double* pos = snap.pos.data();
-        const float* vel = snap.vel.data();
-        const float* rhop = snap.rhop.data();
-        size_t used = 0;
         for (size_t i = i0; i < i1; ++i) {
             const double* p = &pos[3 * i];
             const auto near = bins_.near(p);
             if (near.empty()) continue;  // most particles: no point within reach of their cell
             const uint32_t id = idp[i];
             if (!filter.keeps(lookup, id, p)) continue;
-            bool counted = false;
-            for (size_t c0 = 0; c0 < near.size(); c0 += kChunk) {
-                // The hits are listed without a branch: about half the candidates miss, unpredictably.
-                const size_t c1 = std::min(near.size(), c0 + kChunk);
-                size_t nh = 0;
+            const float m = isBoundary(lookup.typeOf(id)) ? massBound : massFluid;
+            for (size_t c0 = 0; c0 < near.size(); c0 += kHits) {  // in pieces: a list may be long (dense points)
+                const size_t c1 = std::min(near.size(), c0 + kHits);
+                if (n_ + (c1 - c0) > kHits) flush();
                 for (size_t c = c0; c < c1; ++c) {
                     const uint32_t q = near[c];
                     const double dx = p[0] - pts_[q][0], dy = p[1] - pts_[q][1], dz = p[2] - pts_[q][2];
                     const double d2 = dx * dx + dy * dy + dz * dz;
-                    hit_[nh] = q;
-                    hitD2_[nh] = d2;
-                    nh += d2 < r2_;
-                }
-                if (nh == 0) continue;
-                used += !counted;
-                counted = true;
-                // The terms exactly as PointInterpolator::sums forms them (mass stored as a float there too).
-                const double m = isBoundary(lookup.typeOf(id)) ? massBound : massFluid, rho = rhop[i];
-                const float* v = &vel[3 * i];
-                const double speed = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
-                const double press = pressure_ ? double(eos_.pressure(rhop[i])) : 0.0;
-                for (size_t h = 0; h < nh; ++h) {
-                    const double w = kernel_.w(std::sqrt(hitD2_[h]));
-                    const double vw = m / rho * w;
-                    KernelSums& s = acc_[hit_[h]];
-                    s.kernelSum += vw;
-                    s.massSum += m * w;
-                    for (int k = 0; k < 3; ++k) s.vel[k] += vw * v[k];
-                    s.velMag += vw * speed;
-                    s.rhop += vw * rho;
-                    if (pressure_) s.press += vw * press;
-                    ++s.neighbours;
+                    particle_[n_] = static_cast<uint32_t>(i);
+                    point_[n_] = q;
+                    mass_[n_] = m;
+                    d2_[n_] = d2;
+                    n_ += d2 < r2_;
                 }
             }
         }
-        return used;
+        flush();
+        return used_;
     }
 
 private:
-    static constexpr size_t kChunk = 32;
+    static constexpr size_t kHits = 1024;
+
+    void flush() {
+        for (size_t h = 0; h < n_; ++h) {
+            // The terms exactly as PointInterpolator::sums forms them (mass stored as a float there too).
+            const size_t i = particle_[h];
+            if (i != last_) {  // the hits of a particle are consecutive: its values once
+                last_ = i;
+                ++used_;
+                rho_ = rhop_[i];
+                const float* v = &vel_[3 * i];
+                speed_ = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+                press_ = pressure_ ? double(eos_.pressure(rhop_[i])) : 0.0;
+            }
+            const float* v = &vel_[3 * i];
+            const double m = mass_[h], w = kernel_.w(std::sqrt(d2_[h]));
+            const double vw = m / rho_ * w;
+            KernelSums& s = acc_[point_[h]];
+            s.kernelSum += vw;
+            s.massSum += m * w;
+            for (int k = 0; k < 3; ++k) s.vel[k] += vw * v[k];
+            s.velMag += vw * speed_;
+            s.rhop += vw * rho_;
+            if (pressure_) s.press += vw * press_;
+            ++s.neighbours;
+        }
+        n_ = 0;
+    }
+
     // Copies, so that the stores into the sums are not taken to alias them.
     const PointBins::Lookup bins_;
     const std::array<double, 3>* pts_;
     const SphKernel kernel_;
     const EquationOfState eos_;
     const double r2_;
+    const float* vel_;
+    const float* rhop_;
     const bool pressure_;
     KernelSums* acc_;
-    uint32_t hit_[kChunk];
-    double hitD2_[kChunk];
+    size_t n_ = 0, used_ = 0, last_ = SIZE_MAX;
+    double rho_ = 0, speed_ = 0, press_ = 0;  // of particle last_
+    uint32_t particle_[kHits], point_[kHits];
+    float mass_[kHits];
+    double d2_[kHits];
 };
 
 }  // namespace
@@ -95,24 +110,27 @@ void ScatterInterpolator::setPoints(const std::vector<std::array<double, 3>>& po
 int ScatterInterpolator::rangesFor(size_t particles) {
     // Enough ranges that two threads stay busy while the part reader takes a core now and then, few
     // enough that the ranges' sums (ranges × points) stay cheap to clear and add.
-    constexpr size_t kParticlesPerRange = 262144;
-    return static_cast<int>(std::clamp<size_t>(particles / kParticlesPerRange, 1, 8));
+    constexpr size_t kParticlesPerRange = 131072;
+    return static_cast<int>(std::clamp<size_t>(particles / kParticlesPerRange, 1, 16));
 }
 
 void ScatterInterpolator::measure(const PartSnapshot& snap, const ParticleFilter& filter, const CaseBlocks& blocks,
-                                  std::vector<PointValues>& out) {
+                                  std::vector<PointValues>& out, const std::function<void()>& alongside) {
     const size_t np = bins_.points().size(), n = snap.size();
     const int ranges = rangesFor(n);
     partial_.resize(size_t(ranges) * np);
     usedOfRange_.assign(size_t(ranges), 0);
-    if (np > 0)
-        runTasks(ranges, threads_ > 0 ? threads_ : parallelThreads(), [&](int r) {
-            KernelSums* acc = &partial_[size_t(r) * np];
-            std::fill(acc, acc + np, KernelSums{});  // by the thread that sums into them
-            const size_t i0 = n * size_t(r) / size_t(ranges), i1 = n * size_t(r + 1) / size_t(ranges);
-            RangeScatter scatter(snap, bins_, kernel_, set_.pressure, acc);
-            usedOfRange_[size_t(r)] = scatter.run(snap, filter, blocks, i0, i1);
-        });
+    const int first = alongside ? 1 : 0;  // task 0: alongside, taken first
+    const int tasks = (np > 0 ? ranges : 0) + first;
+    runTasks(tasks, threads_ > 0 ? threads_ : parallelThreads(), [&](int t) {
+        if (t < first) return alongside();
+        const int r = t - first;
+        KernelSums* acc = &partial_[size_t(r) * np];
+        std::fill(acc, acc + np, KernelSums{});  // by the thread that sums into them
+        const size_t i0 = n * size_t(r) / size_t(ranges), i1 = n * size_t(r + 1) / size_t(ranges);
+        RangeScatter scatter(snap, bins_, kernel_, set_.pressure, acc);
+        usedOfRange_[size_t(r)] = scatter.run(snap, filter, blocks, i0, i1);
+    });
     sums_.assign(np, KernelSums{});
     for (int r = 0; r < ranges; ++r) {  // in range order: the same bits whatever ran where
         const KernelSums* acc = &partial_[size_t(r) * np];
