@@ -121,7 +121,11 @@ int run(const ToolOptions& opt) {
         }
         points = moving[lineOfPart[0]];
     }
-    PartPrefetcher reader(parts);  // reads part i+1 while part i is written
+    // Shepard values at the points alone (the common case) take one pass over each part's particles; the
+    // elevation's bisection and the linear fit query anywhere, so they keep the cell grid of the particles.
+    const bool scatter = set.correction == Correction::Shepard && !elevation;
+    // Reads part i+1 while part i is measured: in the background, or by the scatter as one of its tasks.
+    PartPrefetcher reader(parts, !scatter);
     const PartSnapshot& first = reader.next();
     CaseBlocks blocks = CaseBlocks::load(dirData, fileXml, first.info);
     if (filter.usesMk() && !blocks.hasMk())
@@ -138,9 +142,6 @@ int run(const ToolOptions& opt) {
     const SphKernel kernel(kind, first.info.h, twoD);
     set.pressure = std::find(keys.begin(), keys.end(), "press") != keys.end();  // else no pow per particle
     PointInterpolator interp(kernel, set);  // one for every part: its grid and buffers are reused
-    // Shepard values at the points alone (the common case) take one pass over each part's particles; the
-    // elevation's bisection and the linear fit query anywhere, so they keep the cell grid of the particles.
-    const bool scatter = set.correction == Correction::Shepard && !elevation;
     ScatterInterpolator scatterer(kernel, set);
 
     std::vector<MeasureSeries> tables;
@@ -178,7 +179,7 @@ int run(const ToolOptions& opt) {
         size_t used = 0;
         if (scatter) {
             scatterer.setPoints(points);  // binned once, or again when they moved
-            scatterer.measure(snap, filter, blocks, values);
+            scatterer.measure(snap, filter, blocks, values, reader.readAheadTask());
             used = scatterer.particlesUsed();
         } else {
             reach.clear();  // the points and, for the elevation's bisection, each column's whole height

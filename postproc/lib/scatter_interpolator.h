@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "case_blocks.h"
@@ -27,9 +28,11 @@ public:
     // Threads of a measure (default: parallelThreads()); the results are the same bits for any count.
     void setThreads(int threads) { threads_ = threads; }
 
-    // Sums over the particles `filter` keeps, then the values at every point (out is resized).
+    // Sums over the particles `filter` keeps, then the values at every point (out is resized). `alongside`,
+    // when given, runs as one more task of the same threads, first (the read of the next part: the threads
+    // share the cores with it instead of competing with it); its exception is rethrown.
     void measure(const PartSnapshot& snap, const ParticleFilter& filter, const CaseBlocks& blocks,
-                 std::vector<PointValues>& out);
+                 std::vector<PointValues>& out, const std::function<void()>& alongside = {});
 
     const std::vector<KernelSums>& sums() const { return sums_; }  // of the last measure
     size_t particlesUsed() const { return used_; }                 // particles in some point's sum

@@ -10,6 +10,7 @@ add_executable(coast_postproc_tests
   interpolation_test.cpp
   scatter_interpolation_test.cpp
   percent_g_test.cpp
+  part_prefetcher_test.cpp
   measuretool_test.cpp
   runup_test.cpp
   isosurface_test.cpp
