@@ -13,11 +13,13 @@ namespace {
 // One range of particles scattered into its own sums, in two steps through a small buffer: the pairs
 // (particle, point) within the support, listed without a branch per candidate, then their terms. A loop
 // over each particle's hits mispredicted its count about once a particle, which cost more than the terms.
-class RangeScatter {
+// Kernel: one of SphKernel's formulas (w(r)), chosen once per range.
+template <class Kernel> class RangeScatter {
 public:
-    RangeScatter(const PartSnapshot& snap, const PointBins& bins, const SphKernel& kernel, bool pressure, KernelSums* acc)
+    RangeScatter(const PartSnapshot& snap, const PointBins& bins, const Kernel& kernel, double support, bool pressure,
+                 KernelSums* acc)
         : bins_(bins.lookup()), pts_(bins.points().data()), kernel_(kernel), eos_(EquationOfState::of(snap.info)),
-          r2_(kernel.support() * kernel.support()), vel_(snap.vel.data()), rhop_(snap.rhop.data()), pressure_(pressure),
+          r2_(support * support), vel_(snap.vel.data()), rhop_(snap.rhop.data()), pressure_(pressure),
           acc_(acc) {}
 
     // Returns the number of particles that entered some sum.
@@ -66,10 +68,11 @@ private:
                 const float* v = &vel_[3 * i];
                 speed_ = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
                 press_ = pressure_ ? double(eos_.pressure(rhop_[i])) : 0.0;
+                volume_ = double(mass_[h]) / rho_;  // m / ρ, the same for all its hits
             }
             const float* v = &vel_[3 * i];
             const double m = mass_[h], w = kernel_.w(std::sqrt(d2_[h]));
-            const double vw = m / rho_ * w;
+            const double vw = volume_ * w;
             KernelSums& s = acc_[point_[h]];
             s.kernelSum += vw;
             s.massSum += m * w;
@@ -85,7 +88,7 @@ private:
     // Copies, so that the stores into the sums are not taken to alias them.
     const PointBins::Lookup bins_;
     const std::array<double, 3>* pts_;
-    const SphKernel kernel_;
+    const Kernel kernel_;
     const EquationOfState eos_;
     const double r2_;
     const float* vel_;
@@ -93,7 +96,7 @@ private:
     const bool pressure_;
     KernelSums* acc_;
     size_t n_ = 0, used_ = 0, last_ = SIZE_MAX;
-    double rho_ = 0, speed_ = 0, press_ = 0;  // of particle last_
+    double rho_ = 0, speed_ = 0, press_ = 0, volume_ = 0;  // of particle last_
     uint32_t particle_[kHits], point_[kHits];
     float mass_[kHits];
     double d2_[kHits];
@@ -128,28 +131,38 @@ void ScatterInterpolator::measure(const PartSnapshot& snap, const ParticleFilter
         KernelSums* acc = &partial_[size_t(r) * np];
         std::fill(acc, acc + np, KernelSums{});  // by the thread that sums into them
         const size_t i0 = n * size_t(r) / size_t(ranges), i1 = n * size_t(r + 1) / size_t(ranges);
-        RangeScatter scatter(snap, bins_, kernel_, set_.pressure, acc);
-        usedOfRange_[size_t(r)] = scatter.run(snap, filter, blocks, i0, i1);
-    });
-    sums_.assign(np, KernelSums{});
-    for (int r = 0; r < ranges; ++r) {  // in range order: the same bits whatever ran where
-        const KernelSums* acc = &partial_[size_t(r) * np];
-        for (size_t q = 0; q < np; ++q) {
-            KernelSums& s = sums_[q];
-            const KernelSums& a = acc[q];
-            s.kernelSum += a.kernelSum;
-            s.massSum += a.massSum;
-            for (int k = 0; k < 3; ++k) s.vel[k] += a.vel[k];
-            s.velMag += a.velMag;
-            s.rhop += a.rhop;
-            s.press += a.press;
-            s.neighbours += a.neighbours;
+        if (kernel_.kind() == KernelKind::Wendland) {
+            RangeScatter scatter(snap, bins_, kernel_.wendland(), kernel_.support(), set_.pressure, acc);
+            usedOfRange_[size_t(r)] = scatter.run(snap, filter, blocks, i0, i1);
+        } else {
+            RangeScatter scatter(snap, bins_, kernel_.cubic(), kernel_.support(), set_.pressure, acc);
+            usedOfRange_[size_t(r)] = scatter.run(snap, filter, blocks, i0, i1);
         }
-    }
+    });
+    // The ranges' sums added in range order (the same bits whatever ran where), on all threads by points.
+    sums_.assign(np, KernelSums{});
+    out.resize(np);
+    const int pieces = np > 0 ? 2 * (threads_ > 0 ? threads_ : parallelThreads()) : 0;
+    runTasks(pieces, threads_ > 0 ? threads_ : parallelThreads(), [&](int piece) {
+        const size_t q0 = np * size_t(piece) / size_t(pieces), q1 = np * size_t(piece + 1) / size_t(pieces);
+        for (int r = 0; r < ranges; ++r) {
+            const KernelSums* acc = &partial_[size_t(r) * np];
+            for (size_t q = q0; q < q1; ++q) {
+                KernelSums& s = sums_[q];
+                const KernelSums& a = acc[q];
+                s.kernelSum += a.kernelSum;
+                s.massSum += a.massSum;
+                for (int k = 0; k < 3; ++k) s.vel[k] += a.vel[k];
+                s.velMag += a.velMag;
+                s.rhop += a.rhop;
+                s.press += a.press;
+                s.neighbours += a.neighbours;
+            }
+        }
+        for (size_t q = q0; q < q1; ++q) out[q] = shepardValues(sums_[q], set_);
+    });
     used_ = 0;
     for (size_t u : usedOfRange_) used_ += u;
-    out.resize(np);
-    for (size_t q = 0; q < np; ++q) out[q] = shepardValues(sums_[q], set_);
 }
 
 }  // namespace coast::post

@@ -18,6 +18,9 @@ public:
     KernelKind kind() const { return kind_; }
     // W(r) for r = distance; 0 beyond the support.
     double w(double r) const { return kind_ == KernelKind::Wendland ? wendland_.w(r) : cubic_.w(r); }
+    // The formulas themselves, for loops that choose the kernel once instead of at every w.
+    const sph::WendlandKernelT<double>& wendland() const { return wendland_; }
+    const sph::CubicSplineKernelT<double>& cubic() const { return cubic_; }
 
 private:
     KernelKind kind_;
