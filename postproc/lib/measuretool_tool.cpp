@@ -148,6 +148,8 @@ int run(const ToolOptions& opt) {
     for (const auto& k : keys) {
         const MeasureVar& mv = measureVar(k);
         tables.push_back({mv.label, mv.components, points, {}, {}, {}});
+        // Room for every part at once: growing by doubling copied and page-faulted megabytes along the way.
+        reserveLarge(tables.back().values, parts.size() * points.size() * size_t(mv.components));
     }
     std::vector<ElevationColumn> columns;
     MeasureSeries elevTable;
