@@ -41,6 +41,13 @@ public:
         const MkBlock* b = find(id);
         return b ? b->mk : blocks_.mkOf(id);
     }
+    // The ids first..first+count-1 around id that share its type and mk: its block (an id beyond every
+    // block: itself alone).
+    void runOf(uint32_t id, uint32_t& first, uint32_t& count) {
+        const MkBlock* b = find(id);
+        first = b ? b->begin : id;
+        count = b ? b->count : 1;
+    }
 
 private:
     const MkBlock* find(uint32_t id) {

@@ -20,6 +20,8 @@ public:
     // The same filter, keeping besides only the particles inside [min, max] (within any box already set).
     ParticleFilter within(const std::array<double, 3>& min, const std::array<double, 3>& max) const;
     bool usesMk() const { return mks_.has_value(); }
+    // Without a box the decision depends on the type and mk alone: the same for every id of a block.
+    bool decidesByBlock() const { return !hasBox_; }
 
     // Indices into the snapshot of the particles kept, in file order.
     void select(const PartSnapshot& s, const CaseBlocks& blocks, std::vector<uint32_t>& keep) const;

@@ -28,13 +28,23 @@ public:
         const float massBound = static_cast<float>(snap.info.massBound), massFluid = static_cast<float>(snap.info.massFluid);
         const uint32_t* idp = snap.idp.data();
         const double* pos = snap.pos.data();
+        const bool byBlock = filter.decidesByBlock();
+        uint32_t runFirst = 0, runCount = 0;  // ids sharing the decision below (none yet)
+        bool runKeep = false;
+        float runMass = 0;
         for (size_t i = i0; i < i1; ++i) {
             const double* p = &pos[3 * i];
             const auto near = bins_.near(p);
             if (near.empty()) continue;  // most particles: no point within reach of their cell
+            // The filter's decision and the mass, asked once per block of ids (a type and mk) where they can be.
             const uint32_t id = idp[i];
-            if (!filter.keeps(lookup, id, p)) continue;
-            const float m = isBoundary(lookup.typeOf(id)) ? massBound : massFluid;
+            if (!(id - runFirst < runCount)) {
+                runKeep = filter.keeps(lookup, id, p);
+                runMass = isBoundary(lookup.typeOf(id)) ? massBound : massFluid;
+                if (byBlock) lookup.runOf(id, runFirst, runCount);
+            }
+            if (!runKeep) continue;
+            const float m = runMass;
             for (size_t c0 = 0; c0 < near.size(); c0 += kHits) {  // in pieces: a list may be long (dense points)
                 const size_t c1 = std::min(near.size(), c0 + kHits);
                 if (n_ + (c1 - c0) > kHits) flush();

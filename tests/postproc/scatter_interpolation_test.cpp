@@ -115,6 +115,7 @@ struct Case {
     bool pressure = true;
     bool useDummy = true;
     double kcLimit = 0.5;
+    bool box = false;  // particles inside [0.2, 0.8]³ only (the filter then decides per particle)
 };
 
 }  // namespace
@@ -126,6 +127,7 @@ TEST(ScatterInterpolator, MatchesAllPairsOnRandomParticles) {
         {"boundary only (a third of the particles), raw sums below a lower limit", false, KernelKind::Wendland, "-all,+bound",
          true, false, 0.12},
         {"2-D", true, KernelKind::Wendland, "-all,+fluid", true, true},
+        {"all types in a box", false, KernelKind::Wendland, "+all", false, true, 0.5, true},
     };
     for (const Case& c : cases) {
         std::mt19937 g(42);
@@ -136,6 +138,7 @@ TEST(ScatterInterpolator, MatchesAllPairsOnRandomParticles) {
         const CaseBlocks blocks = CaseBlocks::load("", "", s.info);
         ParticleFilter filter;
         filter.setTypes(c.onlyType);
+        if (c.box) filter.setBox({0.2, 0.2, 0.2}, {0.8, 0.8, 0.8});
         InterpolationSettings set;
         set.twoD = c.twoD;
         set.pressure = c.pressure;
@@ -164,7 +167,7 @@ TEST(ScatterInterpolator, MatchesAllPairsOnRandomParticles) {
             }
         }
         // The case exercises both sides of the limit, and the far and NaN points see nothing.
-        EXPECT_GT(valid, 50) << c.name;
+        EXPECT_GT(valid, 20) << c.name;
         EXPECT_GT(invalid, 10) << c.name;
         EXPECT_EQ(scatter.sums()[points.size() - 2].neighbours, 0u) << c.name;
         EXPECT_EQ(scatter.sums()[points.size() - 1].neighbours, 0u) << c.name;
