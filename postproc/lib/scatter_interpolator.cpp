@@ -1,5 +1,6 @@
 #include "scatter_interpolator.h"
 
+#include "large_buffer.h"
 #include "parallel_tasks.h"
 
 #include <algorithm>
@@ -131,7 +132,7 @@ void ScatterInterpolator::measure(const PartSnapshot& snap, const ParticleFilter
                                   std::vector<PointValues>& out, const std::function<void()>& alongside) {
     const size_t np = bins_.points().size(), n = snap.size();
     const int ranges = rangesFor(n);
-    partial_.resize(size_t(ranges) * np);
+    resizeLarge(partial_, size_t(ranges) * np);  // each range clears its own
     usedOfRange_.assign(size_t(ranges), 0);
     const int first = alongside ? 1 : 0;  // task 0: alongside, taken first
     const int tasks = (np > 0 ? ranges : 0) + first;
