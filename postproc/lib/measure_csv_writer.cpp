@@ -38,11 +38,10 @@ std::string headerText(const MeasureSeries& s, bool withZ) {
     return o;
 }
 
-// The rows of parts r0..r1-1.
-std::string rowsText(const MeasureSeries& s, size_t r0, size_t r1) {
+// Appends the rows of parts r0..r1-1 to o.
+void appendRows(std::string& o, const MeasureSeries& s, size_t r0, size_t r1) {
     const size_t row = s.points.size() * s.components;
-    std::string o;
-    o.reserve((r1 - r0) * (row + 2) * 10);  // ~10 characters a number
+    o.reserve(o.size() + (r1 - r0) * (row + 2) * 10);  // ~10 characters a number
     // A row's numbers are written into a buffer, then appended at once: appending them one by one cost as
     // much as formatting them.
     std::vector<char> line(row * (1 + kPercentGMax) + 2);
@@ -58,24 +57,34 @@ std::string rowsText(const MeasureSeries& s, size_t r0, size_t r1) {
         *p++ = '\n';
         o.append(line.data(), p);
     }
-    return o;
 }
 
 }  // namespace
 
-std::string measureCsvText(const MeasureSeries& s, bool withZ) { return headerText(s, withZ) + rowsText(s, 0, s.parts.size()); }
+std::string measureCsvText(const MeasureSeries& s, bool withZ) {
+    std::string o = headerText(s, withZ);
+    appendRows(o, s, 0, s.parts.size());
+    return o;
+}
 
 void writeMeasureCsv(const std::string& path, const MeasureSeries& s, bool withZ) {
-    // The rows in groups formatted on all threads (a 100-part table of 5,000 points is 2 M numbers), written
-    // in order.
-    const size_t n = s.parts.size();
-    const int groups = static_cast<int>(std::min<size_t>(n, size_t(2 * parallelThreads())));
-    std::vector<std::string> text(static_cast<size_t>(groups));
-    runTasks(groups, parallelThreads(),
-             [&](int g) { text[size_t(g)] = rowsText(s, n * size_t(g) / size_t(groups), n * size_t(g + 1) / size_t(groups)); });
+    // A few rows at a time, one group of them per thread (a 100-part table of 5,000 points is 2 M numbers),
+    // written in order through buffers kept from block to block: the whole text at once cost its fresh
+    // pages' faults, tens of milliseconds on this VM.
     AtomicFile f(path);
     f.write(headerText(s, withZ));
-    for (const std::string& t : text) f.write(t);
+    const size_t n = s.parts.size(), threads = size_t(parallelThreads()), perGroup = 4;
+    std::vector<std::string> text(threads);
+    for (size_t r0 = 0; r0 < n; r0 += threads * perGroup) {
+        const size_t r1 = std::min(n, r0 + threads * perGroup);
+        const int groups = static_cast<int>((r1 - r0 + perGroup - 1) / perGroup);
+        runTasks(groups, static_cast<int>(threads), [&](int g) {
+            std::string& t = text[size_t(g)];
+            t.clear();
+            appendRows(t, s, r0 + size_t(g) * perGroup, std::min(r1, r0 + size_t(g + 1) * perGroup));
+        });
+        for (int g = 0; g < groups; ++g) f.write(text[size_t(g)]);
+    }
     f.commit();
 }
 
