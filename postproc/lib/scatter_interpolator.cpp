@@ -122,8 +122,8 @@ void ScatterInterpolator::setPoints(const std::vector<std::array<double, 3>>& po
 }
 
 int ScatterInterpolator::rangesFor(size_t particles) {
-    // Enough ranges that two threads stay busy while the part reader takes a core now and then, few
-    // enough that the ranges' sums (ranges × points) stay cheap to clear and add.
+    // Enough ranges that both threads stay busy around the read of the next part (one task of ~half a
+    // part's time), few enough that the ranges' sums (ranges × points) stay cheap to clear and add.
     constexpr size_t kParticlesPerRange = 131072;
     return static_cast<int>(std::clamp<size_t>(particles / kParticlesPerRange, 1, 16));
 }
