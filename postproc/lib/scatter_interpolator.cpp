@@ -1,11 +1,11 @@
 #include "scatter_interpolator.h"
 
-#include "large_buffer.h"
-#include "parallel_tasks.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+
+#include "large_buffer.h"
+#include "parallel_tasks.h"
 
 namespace coast::post {
 
@@ -36,7 +36,7 @@ public:
         for (size_t i = i0; i < i1; ++i) {
             const double* p = &pos[3 * i];
             const auto near = bins_.near(p);
-            if (near.empty()) continue;  // most particles: no point within reach of their cell
+            if (near.empty()) continue;  // a particle far from every point: one lookup
             // The filter's decision and the mass, asked once per block of ids (a type and mk) where they can be.
             const uint32_t id = idp[i];
             if (!(id - runFirst < runCount)) {
