@@ -477,14 +477,22 @@ TEST(SolverCommandLine, CellModeChoosesTheCellsAndRejectsOthers) {
         int st = pclose(p);
         return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     };
-    for (auto [opt, cells] : {std::pair{"-cellmode:half", "cell size h (-cellmode:half)"},
-                              {"-cellmode:full", "cell size 2h (-cellmode:full)"}, {"", "cell size 2h (-cellmode:full)"}}) {
+    int k = 0;
+    for (auto [opt, cells] : {std::pair{"-cellmode:half", "cell size h (-cellmode:half)\n"},
+                              {"-cellmode:full", "cell size 2h (-cellmode:full)\n"},
+                              {"-cellmode:third", "cell size 2h/3 (-cellmode:third)\n"},
+                              {"-cellmode:half -cellsplitx:2", "cell size h (-cellmode:half), 2 times finer along x\n"},
+                              {"", "cell size 2h (-cellmode:full)\n"}}) {
         std::string text;
-        EXPECT_EQ(run(opt, dir + "/out" + std::string(opt).substr(opt[0] ? 10 : 0), text), 0) << text;
+        EXPECT_EQ(run(opt, dir + "/out" + std::to_string(k++), text), 0) << text;
         EXPECT_NE(text.find(cells), std::string::npos) << opt << ": " << text;
     }
-    std::string text;
-    EXPECT_NE(run("-cellmode:quarter", dir + "/bad", text), 0);
-    EXPECT_NE(text.find("-cellmode: expected half or full, not 'quarter'"), std::string::npos) << text;
-    EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
+    for (auto [opt, error] : {std::pair{"-cellmode:quarter", "-cellmode: expected half, full or third, not 'quarter'"},
+                              {"-cellsplitx:0", "-cellsplitx: expected 1 to 8, not '0'"},
+                              {"-cellsplitx:9", "-cellsplitx: expected 1 to 8, not '9'"}}) {
+        std::string text;
+        EXPECT_NE(run(opt, dir + "/bad", text), 0) << opt;
+        EXPECT_NE(text.find(error), std::string::npos) << opt << ": " << text;
+        EXPECT_FALSE(std::filesystem::exists(dir + "/bad")) << opt;
+    }
 }
