@@ -2,7 +2,7 @@
 # The coastal-forest flume of ../shared/docs/coastal-forest-case.md on the GPU: our gencase makes the case from an
 # examples/forest_* definition, sphcore -gpu runs it (the case's TimeMax, 20 s, unless TMAX is given), and partstats
 # prints the bore every second: front (99.9th percentile of fluid x), highest fluid z, kinetic energy, fluid count.
-# Usage: [CELLMODE=half|full] gpu_forest.sh BIN_DIR DEF.xml WORK_DIR [TMAX]
+# Usage: [CELLMODE=half|full|third] [CELLSPLITX=N] gpu_forest.sh BIN_DIR DEF.xml WORK_DIR [TMAX]
 set -euo pipefail
 bin=$1 def=$2 work=$3 tmax=${4:-}
 sph=${SPHCORE:-$bin/sphcore}
@@ -11,7 +11,7 @@ mkdir -p "$work"
 dp=$(grep -o 'dp="[0-9.e-]*"' "$def" | head -1 | tr -dc '0-9.e-')
 rm -rf "$work/out"
 timeout "${COAST_BENCH_TIMEOUT:-560}" "$sph" -gpu "$work/Forest" "$work/out" ${tmax:+-tmax:$tmax} \
-  ${CELLMODE:+-cellmode:$CELLMODE} > "$work/run.log" || { echo "forest: run failed or timed out"; tail -5 "$work/run.log"; }
+  ${CELLMODE:+-cellmode:$CELLMODE} ${CELLSPLITX:+-cellsplitx:$CELLSPLITX} > "$work/run.log" || { echo "forest: run failed or timed out"; tail -5 "$work/run.log"; }
 grep -E '^Particles:|Backend|Domain|Steps of simulation|Simulated time|Excluded|Simulation runtime|Time per step|Particle-steps' \
   "$work/run.log"
 grep -i 'warning' "$work/run.log" | head -3 || true
