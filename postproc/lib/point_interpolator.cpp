@@ -28,17 +28,10 @@ void PointInterpolator::setParticles(const PartSnapshot& snap, const std::vector
 KernelSums PointInterpolator::sums(const std::array<double, 3>& p) const {
     KernelSums s;
     grid_.forEachNear(p, kernel_.support(), [&](uint32_t j, double r) {
-        const double w = kernel_.w(r);
         const double m = (*mass_)[j], rho = snap_->rhop[j];
-        const double vw = m / rho * w;
-        s.kernelSum += vw;
-        s.massSum += m * w;
         const float* v = &snap_->vel[3 * size_t(j)];
-        for (int k = 0; k < 3; ++k) s.vel[k] += vw * v[k];
-        s.velMag += vw * std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
-        s.rhop += vw * rho;
-        if (set_.pressure) s.press += vw * press_[j];
-        ++s.neighbours;
+        s.add(m, m / rho, kernel_.w(r), v, std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]),
+              rho, set_.pressure ? double(press_[j]) : 0.0, set_.pressure);
     });
     return s;
 }

@@ -18,6 +18,20 @@ struct KernelSums {
     double velMag = 0;      // Σ V_j W |v_j|: MeasureTool's Vel.m interpolates the speed, not the vector
     double rhop = 0, press = 0;
     uint32_t neighbours = 0;
+
+    // One particle's terms, W = w at its distance: mass m, volume m/rho, velocity v (3 floats) and speed |v|;
+    // the one formula of both the gather (PointInterpolator) and the scatter (ScatterInterpolator).
+    void add(double m, double volume, double w, const float* v, double speed, double rho, double pressure,
+             bool withPressure) {
+        const double vw = volume * w;
+        kernelSum += vw;
+        massSum += m * w;
+        for (int k = 0; k < 3; ++k) vel[k] += vw * v[k];
+        velMag += vw * speed;
+        rhop += vw * rho;
+        if (withPressure) press += vw * pressure;
+        ++neighbours;
+    }
 };
 
 // Values at a point after the Shepard (kernel-sum) correction, or the dummy value where the kernel

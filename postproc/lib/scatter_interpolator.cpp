@@ -70,7 +70,7 @@ private:
 
     void flush() {
         for (size_t h = 0; h < n_; ++h) {
-            // The terms exactly as PointInterpolator::sums forms them (mass stored as a float there too).
+            // KernelSums::add, as the gather path (mass stored as a float there too).
             const size_t i = particle_[h];
             if (i != last_) {  // the hits of a particle are consecutive: its values once
                 last_ = i;
@@ -81,17 +81,8 @@ private:
                 press_ = pressure_ ? double(eos_.pressure(rhop_[i])) : 0.0;
                 volume_ = double(mass_[h]) / rho_;  // m / ρ, the same for all its hits
             }
-            const float* v = &vel_[3 * i];
-            const double m = mass_[h], w = kernel_.w(std::sqrt(d2_[h]));
-            const double vw = volume_ * w;
-            KernelSums& s = acc_[point_[h]];
-            s.kernelSum += vw;
-            s.massSum += m * w;
-            for (int k = 0; k < 3; ++k) s.vel[k] += vw * v[k];
-            s.velMag += vw * speed_;
-            s.rhop += vw * rho_;
-            if (pressure_) s.press += vw * press_;
-            ++s.neighbours;
+            acc_[point_[h]].add(mass_[h], volume_, kernel_.w(std::sqrt(d2_[h])), &vel_[3 * i], speed_, rho_, press_,
+                                pressure_);
         }
         n_ = 0;
     }
