@@ -2,6 +2,7 @@ add_executable(sphcore_tests kernel_test.cpp eos_test.cpp shepard_test.cpp pisto
                neighbour_visit_test.cpp exclusion_rule_test.cpp fluid_pair_test.cpp traversal_model_test.cpp)
 target_link_libraries(sphcore_tests PRIVATE coast_sph coast_test_support GTest::gtest_main)
 target_include_directories(sphcore_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # bench/traversal_model.h
+add_dependencies(sphcore_tests traversal_model)  # its command line is tested too
 gtest_discover_tests(sphcore_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Whole runs of the CPU solver (minutes on two cores).

@@ -1,11 +1,18 @@
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <random>
+#include <string>
 #include <utility>
 
+#include "box_case.h"
 #include "solver/cell_grid.h"
+#include "test_support.h"
 #include "traversal_model.h"
 
+using namespace coast;
 using namespace coast::sph;
 
 namespace {
@@ -57,5 +64,35 @@ TEST(TraversalModel, FindsEveryNeighbourAndTheMirroredPassEachFluidPairOnce) {
         EXPECT_EQ(mirror.neighbours, fluidWall + fluidFluid / 2) << "reach " << reach << ", x split " << xSplit;
         EXPECT_GE(gather.candidates, gather.neighbours);
         EXPECT_LT(mirror.warpInstructions(true), gather.warpInstructions(false));
+    }
+}
+
+TEST(TraversalModel, ToolTakesTheCellShapeAndRefusesBadCounts) {
+    test::BoxCase c(0.02, false);
+    c.tankWalls({0, 0, 0}, {0.3, 0.2, 0.2}, 2);
+    c.fluidBlock({0.02, 0.02, 0.02}, {0.14, 0.18, 0.12});
+    for (auto [k, v] : {std::pair{"StepAlgorithm", "1"}, {"Kernel", "1"}, {"ViscoTreatment", "1"}, {"Visco", "0.1"},
+                        {"DensityDT", "2"}, {"DensityDTvalue", "0.1"}, {"TimeMax", "0.01"}, {"TimeOut", "0.01"}})
+        c.parameter(k, v);
+    const std::string base = c.write(test::scratchDir("traversal_model").string(), "Tank");
+    auto run = [&](const std::string& opts, std::string& text) {
+        const std::string cmd = (test::binaryDir() / "bench" / "traversal_model").string() + " " + base + " " + opts +
+                                " 2>&1";
+        FILE* p = popen(cmd.c_str(), "r");
+        char buf[4096];
+        for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
+        const int st = pclose(p);
+        return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    };
+    std::string text;
+    ASSERT_EQ(run("-reach:3 -xsplit:2 -mirror", text), 0) << text;
+    EXPECT_NE(text.find("cells of 2h/3, 2 times finer along x, mirrored pass"), std::string::npos) << text;
+    for (auto [opt, error] : {std::pair{"-xsplit:0", "-xsplit:0: expected a count of 1 to 8"},
+                              {"-reach:two", "-reach:two: expected a count of 1 to 8"},
+                              {"-reach:9", "-reach:9: expected a count of 1 to 8"},
+                              {"-cells", "unknown option '-cells'"}}) {
+        std::string out;
+        EXPECT_EQ(run(opt, out), 2) << opt;
+        EXPECT_NE(out.find(error), std::string::npos) << opt << ": " << out;
     }
 }
