@@ -11,6 +11,9 @@ struct NoDensityDiffusion {
     static constexpr bool kActive = false;
     static constexpr bool kWithBoundary = false;
     COAST_HD float term(float, float, float, float, float, float, float) const { return 0.f; }
+    COAST_HD void terms(float, float, float, float, float, float, float, float, float, float& dA, float& dB) const {
+        dA = dB = 0.f;
+    }
 };
 
 // Molteni & Colagrossi (2009).
@@ -21,6 +24,13 @@ struct MolteniDiffusion {
     COAST_HD float term(float rhoA, float rhoB, float invRhoB, float /*dz*/, float fac, float massB,
                         float r2overR2eta) const {
         return coef * 2.f * (rhoA - rhoB) * fac * r2overR2eta * massB * invRhoB;
+    }
+    // Both sides of a pair at once: dA = term(rhoA, rhoB, ...), dB = term(rhoB, rhoA, ...) with the roles swapped.
+    COAST_HD void terms(float rhoA, float rhoB, float invRhoA, float invRhoB, float /*dz*/, float fac, float massA,
+                        float massB, float r2overR2eta, float& dA, float& dB) const {
+        const float f = coef * 2.f * (rhoA - rhoB) * fac * r2overR2eta;
+        dA = f * massB * invRhoB;
+        dB = -f * massA * invRhoA;
     }
 };
 
@@ -63,6 +73,24 @@ template <bool WithBoundary, bool SeriesOnly = false> struct FourtakasDiffusion 
     COAST_HD float term(float rhoA, float rhoB, float invRhoB, float dz, float fac, float massB,
                         float r2overR2eta) const {
         return coef * 2.f * ((rhoA - rhoB) - hydrostaticDifference(dz)) * fac * r2overR2eta * massB * invRhoB;
+    }
+    // Both sides of a pair at once, as term(rhoA, rhoB, invRhoB, dz, ...) and term(rhoB, rhoA, invRhoA, -dz, ...).
+    // In the series the difference for -dz is the even part less the odd part, so one evaluation gives both.
+    COAST_HD void terms(float rhoA, float rhoB, float invRhoA, float invRhoB, float dz, float fac, float massA,
+                        float massB, float r2overR2eta, float& dA, float& dB) const {
+        const float f = coef * 2.f * fac * r2overR2eta;
+        const float drho = rhoA - rhoB;
+        const float u = -rho0gOverB * dz;
+        if (SeriesOnly || (u > -kSeriesRange && u < kSeriesRange)) {
+            const float u2 = u * u;
+            const float odd = rho0 * u * (invGamma + u2 * c3);
+            const float even = rho0 * u2 * (c2 + u2 * c4);
+            dA = f * (drho - odd - even) * massB * invRhoB;
+            dB = -f * (drho - odd + even) * massA * invRhoA;
+            return;
+        }
+        dA = f * (drho - hydrostaticDifference(dz)) * massB * invRhoB;
+        dB = -f * (drho + hydrostaticDifference(-dz)) * massA * invRhoA;
     }
 };
 

@@ -90,11 +90,13 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
         }
         if constexpr (Diffusion::kActive) {
             const float ratio = r2 * invR2eta;
-            const float d = diffusion.term(a.rho, rhoB, invRhoB, dr.z, fac, massB, ratio);
+            float d;
+            if constexpr (kMirror)
+                diffusion.terms(a.rho, rhoB, a.invRho, invRhoB, dr.z, fac, massA, massB, ratio, d, m->diffusion);
+            else d = diffusion.term(a.rho, rhoB, invRhoB, dr.z, fac, massB, ratio);
             // A factor, not a branch, leaves boundary neighbours out: the lanes of a warp hold both kinds.
             if constexpr (Diffusion::kWithBoundary) s.diffusion += d;
             else s.diffusion += (bIsBoundary ? 0.f : 1.f) * d;
-            if constexpr (kMirror) m->diffusion = diffusion.term(rhoB, a.rho, a.invRho, -dr.z, fac, massA, ratio);
         } else if constexpr (kMirror) {
             m->diffusion = 0.f;
         }

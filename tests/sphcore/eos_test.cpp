@@ -95,3 +95,43 @@ TEST(FourtakasDiffusion, InnerVariantLeavesOutFluidNextToABoundary) {
     full.fluidFrom(Vec3f{0.f, 0.f, 0.02f}, r2, dv, full.self(1010.f, 0.f), 1000.f, 0.f, 0.008f, true, fullWall);
     EXPECT_LT(full.densityRate(fullWall), 2.f * inner.densityRate(fluidOnly) * 0.99f);  // both pairs diffuse
 }
+
+namespace {
+// Density diffusion of a from b in double, from Fourtakas et al. (2019) (hydrostatic: the exact power law) or
+// Molteni & Colagrossi (2009) (hydrostatic = false):
+// 2 delta h c0 ((rho_a - rho_b) - (rho^H_a - rho^H_b)) F r^2/(r^2+eta^2) m_b/rho_b.
+double diffusionOf(double coef, double rhoA, double rhoB, double dz, double fac, double ratio, double massB,
+                   double rho0gOverB, bool hydrostatic) {
+    const double h = hydrostatic ? 1000 * (std::pow(1 - rho0gOverB * dz, 1 / 7.0) - 1) : 0.0;
+    return coef * 2 * ((rhoA - rhoB) - h) * fac * ratio * massB / rhoB;
+}
+}  // namespace
+
+TEST(DensityDiffusion, MirroredTermsAreEachSidesOwnTerm) {
+    // terms() gives both sides of a pair from one evaluation: each must be that side's own term (roles and the
+    // sign of dz swapped), for Molteni, for Fourtakas in the series and, beyond its range, in the power law.
+    const float coef = 0.1f * 0.0346f * 33.f, fac = -41.7f, ratio = 0.93f, massA = 8e-6f, massB = 7.1e-6f;
+    const struct { float rhoA, rhoB, dz; } pairs[] = {
+        {1006.f, 1002.f, 0.021f}, {999.5f, 1003.2f, -0.034f}, {1000.1f, 1000.1f, 0.012f}, {1012.f, 998.f, 0.f}};
+    for (float rho0gOverB : {1000.f * 9.81f / 156960.f, 2.f}) {  // 2 /m: |u| up to 0.068, past the series' 0.05
+        const auto fourtakas = FourtakasDiffusion<false>::make(coef, 1000.f, rho0gOverB, 1.f / 7.f);
+        const MolteniDiffusion molteni{coef};
+        for (const auto& p : pairs) {
+            float dA, dB;
+            fourtakas.terms(p.rhoA, p.rhoB, 1.f / p.rhoA, 1.f / p.rhoB, p.dz, fac, massA, massB, ratio, dA, dB);
+            const double wantA = diffusionOf(coef, p.rhoA, p.rhoB, p.dz, fac, ratio, massB, rho0gOverB, true);
+            const double wantB = diffusionOf(coef, p.rhoB, p.rhoA, -p.dz, fac, ratio, massA, rho0gOverB, true);
+            const double scale =
+                std::fabs(coef * 2 * fac * ratio * massB / p.rhoB) * (std::fabs(p.rhoA - p.rhoB) + 0.5);
+            EXPECT_NEAR(dA, wantA, 2e-5 * scale) << "Fourtakas, rho0g/B " << rho0gOverB << ", dz " << p.dz;
+            EXPECT_NEAR(dB, wantB, 2e-5 * scale) << "Fourtakas, rho0g/B " << rho0gOverB << ", dz " << p.dz;
+            molteni.terms(p.rhoA, p.rhoB, 1.f / p.rhoA, 1.f / p.rhoB, p.dz, fac, massA, massB, ratio, dA, dB);
+            EXPECT_NEAR(dA, diffusionOf(coef, p.rhoA, p.rhoB, p.dz, fac, ratio, massB, 0, false), 2e-6 * scale);
+            EXPECT_NEAR(dB, diffusionOf(coef, p.rhoB, p.rhoA, -p.dz, fac, ratio, massA, 0, false), 2e-6 * scale);
+        }
+    }
+    float dA = 1.f, dB = 1.f;
+    NoDensityDiffusion{}.terms(1001.f, 1000.f, 1e-3f, 1e-3f, 0.01f, fac, massA, massB, ratio, dA, dB);
+    EXPECT_EQ(dA, 0.f);
+    EXPECT_EQ(dB, 0.f);
+}
