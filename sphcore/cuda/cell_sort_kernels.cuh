@@ -13,45 +13,29 @@ namespace {  // internal linkage: included by gpu_backend.cu only
 
 // With `flagged`, the exclusion check of the step that just ended rides on the sort: fluid to exclude gets the
 // key past every cell (sorted last, in no cell's range, so no neighbour sees it) and is counted, as is a broken
-// boundary particle.
+// boundary particle. Each key is also counted into perCell (zeroed before), the cell starts' exclusive sum: one
+// atomic per run of equal keys in a warp, since the particles arrive in the last sort's order.
 __global__ void cellKeys(CellGrid g, const Vec3d* pos, const float* rho, uint32_t n, uint32_t nb, uint32_t* key,
-                         uint32_t* index, ExclusionLimits limits, uint32_t* flagged) {
+                         uint32_t* index, ExclusionLimits limits, uint32_t* flagged, uint32_t* perCell) {
     uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= n) return;
     const Vec3d p = pos[i];
     const uint32_t nc = uint32_t(g.cellCount());
     index[i] = i;
-    if (flagged && exclusionOf(limits, p, rho[i], i < nb) != Exclusion::Kept) {
-        atomicAdd(flagged, 1u);
-        if (i >= nb) {
-            key[i] = 2 * nc;
-            return;
-        }
+    const bool excluded = flagged && exclusionOf(limits, p, rho[i], i < nb) != Exclusion::Kept;
+    if (excluded) atomicAdd(flagged, 1u);
+    uint32_t k;
+    if (excluded && i >= nb) {
+        k = 2 * nc;
+    } else {
+        int cx, cy, cz;
+        g.cellCoords(p, cx, cy, cz);
+        // Boundary keys first: the sort keeps boundaries in [0, nb) and fluid after them.
+        k = uint32_t(g.cellIndex(cx, cy, cz)) + (i >= nb ? nc : 0u);
     }
-    int cx, cy, cz;
-    g.cellCoords(p, cx, cy, cz);
-    // Boundary keys first: the sort keeps boundaries in [0, nb) and fluid after them.
-    key[i] = uint32_t(g.cellIndex(cx, cy, cz)) + (i >= nb ? nc : 0u);
-}
-
-// start[k] = first sorted position whose key is >= k, for k in [0, 2 nc]. Each block first bounds the positions of
-// its 128 keys with two searches over all keys; its threads then search only that stretch, which sits in L1.
-__device__ uint32_t lowerBound(const uint32_t* key, uint32_t k, uint32_t lo, uint32_t hi) {
-    while (lo < hi) {
-        const uint32_t mid = (lo + hi) >> 1;
-        if (key[mid] < k) lo = mid + 1;
-        else hi = mid;
-    }
-    return lo;
-}
-
-__global__ void cellStarts(const uint32_t* key, uint32_t n, uint32_t nkeys, uint32_t* start) {
-    __shared__ uint32_t stretch[2];
-    const uint32_t k0 = blockIdx.x * blockDim.x;
-    if (threadIdx.x < 2) stretch[threadIdx.x] = lowerBound(key, k0 + threadIdx.x * blockDim.x, 0, n);
-    __syncthreads();
-    const uint32_t k = k0 + threadIdx.x;
-    if (k <= nkeys) start[k] = lowerBound(key, k, stretch[0], stretch[1]);
+    key[i] = k;
+    const uint32_t peers = __match_any_sync(__activemask(), k);
+    if (uint32_t(__ffs(peers) - 1) == (threadIdx.x & 31u)) atomicAdd(perCell + k, uint32_t(__popc(peers)));
 }
 
 // The cell sort's gather of every per-particle array into the new order, fused with packing what the neighbour

@@ -1,6 +1,7 @@
 // CUDA backend: the physics headers of sphcore/physics launched as kernels over device arrays.
 // Data stays on the GPU; the host state is refreshed only for output and exclusions.
 #include <cub/device/device_radix_sort.cuh>
+#include <cub/device/device_scan.cuh>
 #include <cuda_runtime.h>
 
 #include <cmath>
@@ -70,6 +71,8 @@ public:
         key_.alloc(cap); keyAlt_.alloc(cap); index_.alloc(cap); indexAlt_.alloc(cap);
         nkeys_ = uint32_t(2 * grid_.cellCount());
         start_.alloc(nkeys_ + 1);
+        perCell_.alloc(nkeys_ + 1);
+        CK(cudaMemset(perCell_.p, 0, sizeof(uint32_t) * (nkeys_ + 1)));
         stats_.alloc(kStatWords);
         posRho_.alloc(cap);
         velPress_.alloc(cap);
@@ -106,9 +109,10 @@ public:
         }
         count_.alloc(1);
         CK(cudaMallocHost(&pinned_, kPinnedBytes));
-        size_t tmp = 0;
-        CK(cub::DeviceRadixSort::SortPairs(nullptr, tmp, key_.p, keyAlt_.p, index_.p, indexAlt_.p, int(cap)));
-        sortTemp_.alloc(tmp);
+        size_t sortBytes = 0, scanBytes = 0;
+        CK(cub::DeviceRadixSort::SortPairs(nullptr, sortBytes, key_.p, keyAlt_.p, index_.p, indexAlt_.p, int(cap)));
+        CK(cub::DeviceScan::ExclusiveSum(nullptr, scanBytes, perCell_.p, start_.p, int(nkeys_ + 1)));
+        sortTemp_.alloc(std::max(sortBytes, scanBytes));
         sortBits_ = 1;
         while ((1u << sortBits_) <= nkeys_) ++sortBits_;
         fromHost();
@@ -120,7 +124,7 @@ public:
 
     const char* name() const override { return name_.c_str(); }
 
-    size_t bytesForCells() const override { return size_t(nkeys_ + 1) * sizeof(uint32_t); }
+    size_t bytesForCells() const override { return 2 * size_t(nkeys_ + 1) * sizeof(uint32_t); }  // counts, starts
     size_t bytesPerParticle() const override {
         const size_t state = sizeof(uint32_t) + (symplectic_ ? 2 : 1) * sizeof(Vec3d) + 2 * sizeof(Vec3f) + 2 * sizeof(float);
         return 2 * state                                                      // state + sort copies
@@ -313,7 +317,7 @@ private:
                               mayTouchWall_.p, strainDiagXySum_.p, strainXzYzSum_.p};
         const SpsView turbulence = kSps ? SpsView{*sps_, tau_.p, tauById_.p, idp_.p} : SpsView{};
         if (kDiffusionApart<In> && n_ > nb_) {
-            markMayTouchWall<<<blocks(n_ - nb_), kBlock>>>(view(), mayTouchWall_.p);
+            markMayTouchWall<<<blocks(n_ - nb_), kBlock>>>(view(), mayTouchWall_.p, posRho_.p);
             CK_LAUNCH("markMayTouchWall");
         }
         if (n_ > nb_)
@@ -359,15 +363,18 @@ private:
     // Radix sort of (cell key, index), then every array gathered into the sorted order and packed for the loop;
     // with `flagged`, the exclusion check is made on the way (see cellKeys).
     void sortByCell(uint32_t* flagged) {
-        cellKeys<<<blocks(n_), kBlock>>>(grid_, pos_.p, rho_.p, n_, nb_, key_.p, index_.p, exclusionLimits(c_), flagged);
+        cellKeys<<<blocks(n_), kBlock>>>(grid_, pos_.p, rho_.p, n_, nb_, key_.p, index_.p, exclusionLimits(c_), flagged,
+                                         perCell_.p);
         CK_LAUNCH("cellKeys");
         phases_.mark("keys");
         size_t tmp = sortTemp_.n;
         CK(cub::DeviceRadixSort::SortPairs(sortTemp_.p, tmp, key_.p, keyAlt_.p, index_.p, indexAlt_.p, int(n_), 0,
                                            sortBits_));
         phases_.mark("radix sort");
-        cellStarts<<<blocks(nkeys_ + 1), kBlock>>>(keyAlt_.p, n_, nkeys_, start_.p);
-        CK_LAUNCH("cellStarts");
+        // start[k] = how many keys are below k, for k in [0, 2 nc]: the sorted keys' lower bounds, without a search.
+        tmp = sortTemp_.n;
+        CK(cub::DeviceScan::ExclusiveSum(sortTemp_.p, tmp, perCell_.p, start_.p, int(nkeys_ + 1)));
+        CK(cudaMemsetAsync(perCell_.p, 0, sizeof(uint32_t) * (nkeys_ + 1)));
         phases_.mark("cell starts");
         gatherAndPack<<<blocks(n_), kBlock>>>(SortGather{
             indexAlt_.p, n_, idp_.p, idpAlt_.p, pos_.p, posAlt_.p, symplectic_ ? posPre_.p : nullptr, posPreAlt_.p,
@@ -393,7 +400,7 @@ private:
     size_t cap_ = 0;
     uint32_t n_ = 0, nb_ = 0, nkeys_ = 0;
     int sortBits_ = 1;
-    DeviceBuffer<uint32_t> idp_, idpAlt_, key_, keyAlt_, index_, indexAlt_, start_, count_;
+    DeviceBuffer<uint32_t> idp_, idpAlt_, key_, keyAlt_, index_, indexAlt_, start_, perCell_, count_;
     DeviceBuffer<Vec3d> pos_, posAlt_, posPre_, posPreAlt_;  // posPre only for Symplectic
     bool symplectic_ = false;
     DeviceBuffer<Vec3f> vel_, velAlt_, velPre_, velPreAlt_, ace_;

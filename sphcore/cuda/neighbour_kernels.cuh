@@ -267,8 +267,10 @@ struct MirrorSums {
 template <class In> constexpr bool kDiffusionApart = In::DiffusionType::kActive && !In::DiffusionType::kWithBoundary;
 
 // Flags the fluid particles with a boundary particle in the cell rows around their cell (2 reach + 1 cells each
-// way): only those can have one within the support. No flag, no separate diffusion sum for that particle.
-__global__ void markMayTouchWall(DeviceView v, uint8_t* flag) {
+// way): only those can have one within the support. No flag, no separate diffusion sum for that particle. The flag
+// also turns the sign of the particle's packed density, so that a pair reads it with the position it has loaded
+// already rather than with a load and a branch of its own.
+__global__ void markMayTouchWall(DeviceView v, uint8_t* flag, float4* posRho) {
     const uint32_t i = v.nb + blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= v.n) return;
     const CellGrid& g = v.grid;
@@ -281,6 +283,7 @@ __global__ void markMayTouchWall(DeviceView v, uint8_t* flag) {
             any |= v.start[g.cellIndex(min(cx + g.reachX, g.nx - 1), y, z) + 1] >
                    v.start[g.cellIndex(max(cx - g.reachX, 0), y, z)];
     flag[i] = uint8_t(any);
+    if (any) posRho[i].w = -posRho[i].w;
 }
 
 // The force pass with each pair evaluated once (Newton's third law): one thread per fluid particle takes its
@@ -301,7 +304,8 @@ __global__ void __launch_bounds__(kBlock) interactMirrored(In in, DeviceView v, 
     const uint32_t a = active ? i : v.nb;
     const float4 pa4 = posRho[a], va4 = velPress[a];
     const Vec3f va{va4.x, va4.y, va4.z};
-    const FluidSelf self = in.self(pa4.w, va4.w);
+    // A negative packed density marks a fluid particle that may have a wall within its support (markMayTouchWall).
+    const FluidSelf self = in.self(fabsf(pa4.w), va4.w);
     InteractionSums sum;
     SpsPairSums turb;
     if constexpr (kSps) turb.taOverRho = scaled(turbulence.tau[a], self.invRho);
@@ -310,7 +314,8 @@ __global__ void __launch_bounds__(kBlock) interactMirrored(In in, DeviceView v, 
         const Vec3f dv{va.x - vb.x, va.y - vb.y, va.z - vb.z};
         const float massB = bound ? v.massBound : v.massFluid;
         MirrorTerms m;
-        const PairFactors f = in.fluidWithMirror(dr, r2, dv, self, pb.w, vb.w, massB, v.massFluid, bound, sum, m);
+        const PairFactors f =
+            in.fluidWithMirror(dr, r2, dv, self, fabsf(pb.w), vb.w, massB, v.massFluid, bound, sum, m);
         if constexpr (kSps) {
             StrainRate sb;
             Vec3f aceB;
@@ -324,7 +329,7 @@ __global__ void __launch_bounds__(kBlock) interactMirrored(In in, DeviceView v, 
         const float arhoB = In::DiffusionType::kActive ? m.arho + (bound ? 0.f : m.diffusion) : m.arho;
         reduceAdd4(out.aceRho + b, m.ace.x, m.ace.y, m.ace.z, arhoB);
         if constexpr (kDiffusionApart<In>)
-            if (!bound && out.mayTouchWall[b]) atomicAdd(out.diffusion + b, m.diffusion);
+            if (pb.w < 0.f) atomicAdd(out.diffusion + b, m.diffusion);  // boundary densities stay positive
     };
     forEachNeighbour<Images::None, true>(v, posRho, active, v.pos[a], pa4, true, in.support2, ImageShifts{}, hits,
                                          pair, true, NoSecondPair{}, a);
@@ -338,7 +343,7 @@ __global__ void __launch_bounds__(kBlock) interactMirrored(In in, DeviceView v, 
         }
         reduceAdd4(out.aceRho + a, own.x, own.y, own.z, sum.arho + sum.diffusion);
         if constexpr (kDiffusionApart<In>) {
-            if (out.mayTouchWall[a]) atomicAdd(out.diffusion + a, sum.diffusion);
+            if (pa4.w < 0.f) atomicAdd(out.diffusion + a, sum.diffusion);
             out.nearBoundary[a] = uint8_t(sum.nearBoundary);
         }
     }
