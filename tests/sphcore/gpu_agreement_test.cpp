@@ -29,13 +29,14 @@ bool haveGpu() {
         if (!haveGpu()) GTEST_SKIP() << "no CUDA device (or no CUDA build)"; \
     } while (0)
 
-// cellReach 0: the backend's default (cells of 2h on the CPU, h on the GPU).
-RunSummary run(const std::string& base, const std::string& out, bool gpu, int cellReach = 0) {
+// cellReach 0: the backend's default (cells of 2h on the CPU, h on the GPU); cellSplitX 0: cells as cubes.
+RunSummary run(const std::string& base, const std::string& out, bool gpu, int cellReach = 0, int cellSplitX = 0) {
     RunOptions o;
     o.casePath = base;
     o.outDir = out;
     o.gpu = gpu;
     o.cellReach = cellReach;
+    o.cellSplitX = cellSplitX;
     return Simulation(o).run();
 }
 
@@ -47,11 +48,12 @@ void parameters(test::BoxCase& c, const char* tmax, const char* tout) {
     c.parameter("TimeOut", tout);
 }
 
-void compareDamBreak(test::BoxCase& c, const std::string& name, double mass, int gpuCellReach = 0) {
+void compareDamBreak(test::BoxCase& c, const std::string& name, double mass, int gpuCellReach = 0,
+                     int gpuCellSplitX = 0) {
     std::string dir = test::scratchDir("gpu_" + name).string();
     std::string base = c.write(dir, name);
     RunSummary a = run(base, dir + "/cpu", false);
-    RunSummary b = run(base, dir + "/gpu", true, gpuCellReach);
+    RunSummary b = run(base, dir + "/gpu", true, gpuCellReach, gpuCellSplitX);
     ASSERT_FALSE(a.unstable) << a.stopReason;
     ASSERT_FALSE(b.unstable) << b.stopReason;
     FlowMetrics ma = flowMetrics(dir + "/cpu/data/" + partFileName(a.parts - 1), mass);
@@ -79,14 +81,14 @@ TEST(GpuAgreement, DamBreak2DHalfSecond) {
     compareDamBreak(c, "DamBreak2D", 1000 * dp * dp);
 }
 
-// The 3-D dam break of dp 0.02 m, 0.5 s; gpuCellReach 1 runs the GPU with -cellmode:full.
-static void damBreak3D(const std::string& name, int gpuCellReach) {
+// The 3-D dam break of dp 0.02 m, 0.5 s; gpuCellReach 1 runs the GPU with -cellmode:full, 3 with -cellmode:third.
+static void damBreak3D(const std::string& name, int gpuCellReach, int gpuCellSplitX = 0) {
     const double dp = 0.02;
     test::BoxCase c(dp, false);
     c.tankWalls({0, 0, 0}, {1.6, 0.66, 0.4}, 1);
     c.fluidBlock({dp, dp, dp}, {0.4, 0.66 - dp, 0.3});
     parameters(c, "0.5", "0.5");
-    compareDamBreak(c, name, 1000 * dp * dp * dp, gpuCellReach);
+    compareDamBreak(c, name, 1000 * dp * dp * dp, gpuCellReach, gpuCellSplitX);
 }
 
 TEST(GpuAgreement, DamBreak3DHalfSecond) {
@@ -97,6 +99,12 @@ TEST(GpuAgreement, DamBreak3DHalfSecond) {
 TEST(GpuAgreement, DamBreak3DCellsOf2h) {
     REQUIRE_GPU();
     damBreak3D("DamBreak3DFull", 1);
+}
+
+// Cells of 2h/3, split in 2 along x: reach 3 across, 6 along x, with the mirrored pass's half rows.
+TEST(GpuAgreement, DamBreak3DCellsOfTwoThirdsSplitAlongX) {
+    REQUIRE_GPU();
+    damBreak3D("DamBreak3DThirdSplitX", 3, 2);
 }
 
 // Without periodic sides or SPS the GPU evaluates each pair once for both particles; COAST_GPU_PASS=gather runs
