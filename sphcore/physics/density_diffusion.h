@@ -28,9 +28,9 @@ struct MolteniDiffusion {
     // Both sides of a pair at once: dA = term(rhoA, rhoB, ...), dB = term(rhoB, rhoA, ...) with the roles swapped.
     COAST_HD void terms(float rhoA, float rhoB, float invRhoA, float invRhoB, float /*dz*/, float fac, float massA,
                         float massB, float r2overR2eta, float& dA, float& dB) const {
-        const float f = coef * 2.f * (rhoA - rhoB) * fac * r2overR2eta;
-        dA = f * massB * invRhoB;
-        dB = -f * massA * invRhoA;
+        const float f = (coef * 2.f) * (rhoA - rhoB) * fac * r2overR2eta;
+        dA = f * (massB * invRhoB);
+        dB = -f * (massA * invRhoA);  // a's mass over a's density: the same for all of a's pairs
     }
 };
 
@@ -78,19 +78,22 @@ template <bool WithBoundary, bool SeriesOnly = false> struct FourtakasDiffusion 
     // In the series the difference for -dz is the even part less the odd part, so one evaluation gives both.
     COAST_HD void terms(float rhoA, float rhoB, float invRhoA, float invRhoB, float dz, float fac, float massA,
                         float massB, float r2overR2eta, float& dA, float& dB) const {
-        const float f = coef * 2.f * fac * r2overR2eta;
+        // The products of constants in parentheses are the same for every pair (for massA * invRhoA, every pair
+        // of a), so they are formed once per thread, not per pair.
+        const float f = (coef * 2.f) * fac * r2overR2eta;
         const float drho = rhoA - rhoB;
         const float u = -rho0gOverB * dz;
         if (SeriesOnly || (u > -kSeriesRange && u < kSeriesRange)) {
             const float u2 = u * u;
-            const float odd = rho0 * u * (invGamma + u2 * c3);
-            const float even = rho0 * u2 * (c2 + u2 * c4);
-            dA = f * (drho - odd - even) * massB * invRhoB;
-            dB = -f * (drho - odd + even) * massA * invRhoA;
+            const float odd = u * ((rho0 * invGamma) + u2 * (rho0 * c3));
+            const float even = u2 * ((rho0 * c2) + u2 * (rho0 * c4));
+            const float t = drho - odd;
+            dA = f * (t - even) * (massB * invRhoB);
+            dB = -f * (t + even) * (massA * invRhoA);
             return;
         }
-        dA = f * (drho - hydrostaticDifference(dz)) * massB * invRhoB;
-        dB = -f * (drho + hydrostaticDifference(-dz)) * massA * invRhoA;
+        dA = f * (drho - hydrostaticDifference(dz)) * (massB * invRhoB);
+        dB = -f * (drho + hydrostaticDifference(-dz)) * (massA * invRhoA);
     }
 };
 

@@ -71,23 +71,32 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
         // One reciprocal square root and two reciprocals serve every term of the pair.
         const float invR = reciprocalSqrt(r2), r = r2 * invR;
         const float invRhoB = 1.f / rhoB, invR2eta = 1.f / (r2 + eta2);
-        float w = 0.f, fac;
-        if constexpr (Kernel::kTensileCorrection) kernel.wAndFacInside(r, invR, w, fac);
+        float wRatio = 0.f, fac;  // wRatio = W / W(2h/3), for the tensile correction
+        if constexpr (Kernel::kTensileCorrection) kernel.wOverWdpAndFacInside(r, invR, wRatio, fac);
         else fac = kernel.facInside(r, invR);
         float prs = (a.p + pB) * (a.invRho * invRhoB);
-        if constexpr (Kernel::kTensileCorrection) prs += tensile(w, a.tensile, invRhoB, pB);
-        const Vec3f pressure = (-massB * prs * fac) * dr;
-        s.ace += pressure;
+        if constexpr (Kernel::kTensileCorrection) prs += tensile(wRatio, a.tensile, invRhoB, pB);
+        const float pressureScale = -massB * prs * fac;  // the pressure term is pressureScale * dr
         const float dvdr = dot(dv, dr);
         const float mu = h * dvdr * invR2eta;  // the artificial viscosity's and the time step's
-        const Vec3f viscous = visco.accel(dr, r2, dv, mu, invR2eta, a.rho, rhoB, massB, fac, bIsBoundary);
-        s.ace += viscous;
-        s.arho += massB * dvdr * fac;
-        if constexpr (kMirror) {
-            const Vec3f both = pressure + viscous;
-            m->ace = Vec3f{-both.x, -both.y, -both.z};
-            m->arho = massA * dvdr * fac;
+        if constexpr (Visco::kAlongDr) {
+            // Both momentum terms are multiples of dr: one sum of the two, one vector for each side.
+            const float t = pressureScale + visco.scaleAlongDr(mu, a.rho, rhoB, massB, fac, bIsBoundary);
+            s.ace += t * dr;
+            if constexpr (kMirror) m->ace = (-t) * dr;
+        } else {
+            const Vec3f pressure = pressureScale * dr;
+            const Vec3f viscous = visco.accel(dr, r2, dv, mu, invR2eta, a.rho, rhoB, massB, fac, bIsBoundary);
+            s.ace += pressure;
+            s.ace += viscous;
+            if constexpr (kMirror) {
+                const Vec3f both = pressure + viscous;
+                m->ace = Vec3f{-both.x, -both.y, -both.z};
+            }
         }
+        const float dvdrFac = dvdr * fac;
+        s.arho += massB * dvdrFac;
+        if constexpr (kMirror) m->arho = massA * dvdrFac;
         if constexpr (Diffusion::kActive) {
             const float ratio = r2 * invR2eta;
             float d;
@@ -126,11 +135,11 @@ template <class Kernel, class Visco, class Diffusion> struct FluidInteraction {
     // Monaghan (2000) artificial pressure against tensile instability: R (W/W(dp))^4, R = 0.01 p/rho^2 per
     // particle under compression and -0.2 p/rho^2 under tension.
     COAST_HD static float tensileFactor(float p) { return p > 0.f ? 0.01f : -0.2f; }
-    COAST_HD float tensile(float w, float tensileA, float invRhoB, float pB) const {
+    // wRatio = W / W(2h/3).
+    COAST_HD float tensile(float wRatio, float tensileA, float invRhoB, float pB) const {
         const float rb = pB * invRhoB * invRhoB * tensileFactor(pB);
-        float f = w * kernel.invWdp;
-        f *= f;
-        return (tensileA + rb) * f * f;
+        const float f2 = wRatio * wRatio;
+        return (tensileA + rb) * f2 * f2;
     }
 };
 

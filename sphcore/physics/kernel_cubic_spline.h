@@ -44,10 +44,18 @@ template <class Real> struct CubicSplineKernelT {
     // For r inside the support (the pair loop has r < 2h), with selects instead of a branch: the lanes of a warp
     // hold neighbours on both pieces, and a branch made them run both paths plus its own bookkeeping.
     COAST_HD void wAndFacInside(Real r, Real invR, Real& w, Real& f) const {
+        wScaledAndFacInside(r, invR, alpha, w, f);
+    }
+    // As wAndFacInside with W / W(2h/3) for w, the tensile correction's ratio: the scale alpha/W(2h/3) is the same
+    // for every pair, so the ratio costs no multiply of its own.
+    COAST_HD void wOverWdpAndFacInside(Real r, Real invR, Real& wRatio, Real& f) const {
+        wScaledAndFacInside(r, invR, alpha * invWdp, wRatio, f);
+    }
+    COAST_HD void wScaledAndFacInside(Real r, Real invR, Real scale, Real& w, Real& f) const {
         const Real q = r * invH, t = Real(2) - q, t2 = t * t;
         const bool nearPiece = q <= Real(1);
         const Real wn = Real(1) + q * q * (Real(0.75) * q - Real(1.5)), wf = Real(0.25) * t2 * t;
-        w = alpha * (nearPiece ? wn : wf);
+        w = scale * (nearPiece ? wn : wf);
         f = facShape(q, t2, nearPiece) * invR;
     }
     COAST_HD Real facInside(Real r, Real invR) const {

@@ -7,6 +7,7 @@ namespace coast::sph {
 struct LaminarViscosity {
     float nu = 1e-6f, nuBound = 1e-6f;
     float eta2 = 0;
+    static constexpr bool kAlongDr = false;  // the term is along v_ab
 
     COAST_HD Vec3f accel(Vec3f /*dr*/, float r2, Vec3f dv, float /*mu*/, float invR2eta, float rhoA, float rhoB,
                          float massB, float fac, bool boundaryPair) const {
