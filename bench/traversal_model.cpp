@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
                     c.filterIters / c.warps, 100 * c.filterLaneWork / (model::kLanes * c.filterIters),
                     c.fluidEvalIters / c.warps,
                     100 * c.fluidEvalLaneWork / (model::kLanes * (c.fluidEvalIters > 0 ? c.fluidEvalIters : 1)));
+        std::printf("fluid evaluations with a boundary neighbour in some lane: %.1f%%\n",
+                    100 * c.mixedEvalIters / (c.fluidEvalIters > 0 ? c.fluidEvalIters : 1));
         std::printf("warp instructions per step (model): %.3g\n", c.warpInstructions(mirror));
         std::printf("distinct neighbours among a warp's hits at an evaluation: %.0f%% (what one reduction per "
                     "neighbour and evaluation would send)\n",

@@ -21,6 +21,7 @@ constexpr double kPerChunkCheck = 12, kPerRow = 70;
 struct TraversalCounts {
     double warps = 0, rows = 0, chunkChecks = 0, filterIters = 0, filterLaneWork = 0;
     double fluidEvalIters = 0, fluidEvalLaneWork = 0, boundaryEvalIters = 0;
+    double mixedEvalIters = 0;  // fluid evaluations at which some fluid lane holds a boundary neighbour
     double candidates = 0, neighbours = 0, fluidFluidPairs = 0;  // met by fluid lanes
     double flushedHits = 0, flushedDistinct = 0;  // fluid lanes' hits at the evaluations, and distinct neighbours
 
@@ -61,7 +62,7 @@ inline TraversalCounts countTraversal(const CellGrid& g, const ParticleState& s,
     for (size_t w0 = mirror ? nb : 0; w0 < n; w0 += kLanes) {
         std::vector<int> count(kLanes, 0);
         std::vector<uint32_t> held;  // the fluid lanes' hits since the last evaluation
-        std::vector<bool> active(kLanes), fluid(kLanes);
+        std::vector<bool> active(kLanes), fluid(kLanes), boundaryHeld(kLanes, false);
         std::vector<RowSegments> around(kLanes);
         for (int l = 0; l < kLanes; ++l) {
             active[l] = w0 + l < n;
@@ -74,12 +75,16 @@ inline TraversalCounts countTraversal(const CellGrid& g, const ParticleState& s,
             c.flushedDistinct += double(std::unique(held.begin(), held.end()) - held.begin());
             held.clear();
             int fluidMax = 0, boundaryMax = 0;
+            bool mixed = false;
             for (int l = 0; l < kLanes; ++l) {
                 if (fluid[l]) fluidMax = std::max(fluidMax, count[l]), c.fluidEvalLaneWork += count[l];
                 else boundaryMax = std::max(boundaryMax, count[l]);
+                mixed = mixed || (fluid[l] && boundaryHeld[l]);
                 count[l] = 0;
+                boundaryHeld[l] = false;
             }
             c.fluidEvalIters += fluidMax;
+            if (mixed) c.mixedEvalIters += fluidMax;
             c.boundaryEvalIters += boundaryMax;
         };
         auto scan = [&](std::vector<uint32_t> b0, const std::vector<uint32_t>& b1) {
@@ -99,6 +104,7 @@ inline TraversalCounts countTraversal(const CellGrid& g, const ParticleState& s,
                         count[l] += hit;
                         if (fluid[l]) c.candidates++, c.neighbours += hit, c.fluidFluidPairs += hit && b >= nb;
                         if (fluid[l] && hit) held.push_back(b);
+                        if (hit && b < nb) boundaryHeld[l] = true;
                     }
                     const int len = b0[l] < e ? int(e - b0[l]) : 0;
                     longest = std::max(longest, len);

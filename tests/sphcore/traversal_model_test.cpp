@@ -67,6 +67,21 @@ TEST(TraversalModel, FindsEveryNeighbourAndTheMirroredPassEachFluidPairOnce) {
     }
 }
 
+TEST(TraversalModel, CountsTheEvaluationsWhereSomeLaneHoldsAWallParticle) {
+    // Only warps of the fluid's bottom layers (within 3.4 of the wall) meet wall particles, so some evaluations but
+    // not all are mixed; with the wall moved far below the fluid none is.
+    size_t nb = 0;
+    ParticleState s = wallAndFluid(nb);
+    const CellGrid g = makeCellGrid({-1, -1, -30}, {17, 13, 13}, 3.4, 2, false, {});
+    const model::TraversalCounts near = model::countTraversal(g, s, true);
+    EXPECT_GT(near.mixedEvalIters, 0);
+    EXPECT_LT(near.mixedEvalIters, 0.7 * near.fluidEvalIters);
+    for (size_t i = 0; i < nb; ++i) s.pos[i].z -= 20;
+    const model::TraversalCounts far = model::countTraversal(g, s, true);
+    EXPECT_EQ(far.mixedEvalIters, 0);
+    EXPECT_GT(far.fluidEvalIters, 0);
+}
+
 TEST(TraversalModel, ToolTakesTheCellShapeAndRefusesBadCounts) {
     test::BoxCase c(0.02, false);
     c.tankWalls({0, 0, 0}, {0.3, 0.2, 0.2}, 2);
