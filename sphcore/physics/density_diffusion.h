@@ -21,9 +21,11 @@ struct MolteniDiffusion {
     static constexpr bool kActive = true;
     static constexpr bool kWithBoundary = false;
     float coef = 0;  // delta * h * c0
-    COAST_HD float term(float rhoA, float rhoB, float invRhoB, float /*dz*/, float fac, float massB,
+    COAST_HD float term(float rhoA, float rhoB, float invRhoB, float dz, float fac, float massB,
                         float r2overR2eta) const {
-        return coef * 2.f * (rhoA - rhoB) * fac * r2overR2eta * massB * invRhoB;
+        float dA, dB;  // dB is dead code once inlined
+        terms(rhoA, rhoB, 0.f, invRhoB, dz, fac, 0.f, massB, r2overR2eta, dA, dB);
+        return dA;
     }
     // Both sides of a pair at once: dA = term(rhoA, rhoB, ...), dB = term(rhoB, rhoA, ...) with the roles swapped.
     COAST_HD void terms(float rhoA, float rhoB, float invRhoA, float invRhoB, float /*dz*/, float fac, float massA,
@@ -66,27 +68,38 @@ template <bool WithBoundary, bool SeriesOnly = false> struct FourtakasDiffusion 
     // below the support. There |u| is ~1e-3, where four terms of the binomial series are exact to float rounding.
     COAST_HD float hydrostaticDifference(float dz) const {
         const float u = -rho0gOverB * dz;
-        if (SeriesOnly || (u > -kSeriesRange && u < kSeriesRange))
-            return rho0 * u * (invGamma + u * (c2 + u * (c3 + u * c4)));
+        if (inSeries(u)) {
+            float odd, even;
+            seriesParts(u, odd, even);
+            return odd + even;
+        }
         return rho0 * (powf(1.f + u, invGamma) - 1.f);
+    }
+    COAST_HD bool inSeries(float u) const { return SeriesOnly || (u > -kSeriesRange && u < kSeriesRange); }
+    // The series' odd and even parts in u: the difference is odd + even for u and even - odd for -u. The products
+    // of constants in parentheses are the same for every pair, so they are formed once per thread.
+    COAST_HD void seriesParts(float u, float& odd, float& even) const {
+        const float u2 = u * u;
+        odd = u * ((rho0 * invGamma) + u2 * (rho0 * c3));
+        even = u2 * ((rho0 * c2) + u2 * (rho0 * c4));
     }
     COAST_HD float term(float rhoA, float rhoB, float invRhoB, float dz, float fac, float massB,
                         float r2overR2eta) const {
-        return coef * 2.f * ((rhoA - rhoB) - hydrostaticDifference(dz)) * fac * r2overR2eta * massB * invRhoB;
+        float dA, dB;  // dB is dead code once inlined
+        terms(rhoA, rhoB, 0.f, invRhoB, dz, fac, 0.f, massB, r2overR2eta, dA, dB);
+        return dA;
     }
     // Both sides of a pair at once, as term(rhoA, rhoB, invRhoB, dz, ...) and term(rhoB, rhoA, invRhoA, -dz, ...).
     // In the series the difference for -dz is the even part less the odd part, so one evaluation gives both.
     COAST_HD void terms(float rhoA, float rhoB, float invRhoA, float invRhoB, float dz, float fac, float massA,
                         float massB, float r2overR2eta, float& dA, float& dB) const {
-        // The products of constants in parentheses are the same for every pair (for massA * invRhoA, every pair
-        // of a), so they are formed once per thread, not per pair.
+        // massA * invRhoA is the same for every pair of a, so it is formed once per thread.
         const float f = (coef * 2.f) * fac * r2overR2eta;
         const float drho = rhoA - rhoB;
         const float u = -rho0gOverB * dz;
-        if (SeriesOnly || (u > -kSeriesRange && u < kSeriesRange)) {
-            const float u2 = u * u;
-            const float odd = u * ((rho0 * invGamma) + u2 * (rho0 * c3));
-            const float even = u2 * ((rho0 * c2) + u2 * (rho0 * c4));
+        if (inSeries(u)) {
+            float odd, even;
+            seriesParts(u, odd, even);
             const float t = drho - odd;
             dA = f * (t - even) * (massB * invRhoB);
             dB = -f * (t + even) * (massA * invRhoA);

@@ -107,7 +107,7 @@ TEST(FluidPair, TermsMatchTheTextbookFormulas) {
 }
 
 TEST(FluidPair, MirrorIsWhatTheNeighbourGathers) {
-    // A pair evaluated once for both: a's sums are fluidFrom's to the bit (the diffusion to rounding), and b's terms are the textbook terms
+    // A pair evaluated once for both: a's sums are fluidFrom's to the bit, and b's terms are the textbook terms
     // of b gathering from a (dr and dv reversed); for a boundary b, its continuity term with a's mass.
     const TextbookPair ref = damBreakPair();
     const DamBreakPair in = damBreakInteraction(ref);
@@ -133,8 +133,7 @@ TEST(FluidPair, MirrorIsWhatTheNeighbourGathers) {
         EXPECT_EQ(withMirror.ace.y, gathered.ace.y) << c.what;
         EXPECT_EQ(withMirror.ace.z, gathered.ace.z) << c.what;
         EXPECT_EQ(withMirror.arho, gathered.arho) << c.what;
-        // The mirrored form gets both sides' diffusion from one evaluation of the series, so a's differs in rounding.
-        EXPECT_NEAR(withMirror.diffusion, gathered.diffusion, 2e-6 * std::fabs(gathered.diffusion)) << c.what;
+        EXPECT_EQ(withMirror.diffusion, gathered.diffusion) << c.what;
         EXPECT_EQ(withMirror.viscdt, gathered.viscdt) << c.what;
         const double back[3] = {-c.dr[0], -c.dr[1], -c.dr[2]}, dvBack[3] = {-c.dv[0], -c.dv[1], -c.dv[2]};
         double ace[3], arho, diffusion, mu;
