@@ -5,7 +5,7 @@
 # packs each tree; the first packed with -tools). Each section is skipped, and says so, when the time left under
 # BUDGET seconds is too short for it, so a call never outlives its limit; results land in $OUT.
 #   TREES="old new" [BUDGET=570] [BEST="third 2"] [TESTS_S=170] [DEF=.devrun/def/CaseDambreak_Def.xml] \
-#     bash bench/gpu_call.sh
+#     [COAST_DEVRUN=.devrun] [COAST_CALL_WORK=/tmp/coast_call] bash bench/gpu_call.sh
 # The last tree of TREES is the one tested, profiled and run at the large sizes; the first is the baseline.
 # Call it as: run(command="TREES='old new' bash bench/gpu_call.sh", carry=[".devrun/old.tar.xz", ".devrun/new.tar.xz",
 # ".devrun/def"]), with the trees packed by bench/gpu_stage.sh (which also copies the dam break's definition).
@@ -13,17 +13,23 @@ set -u
 T0=$(date +%s)
 BUDGET=${BUDGET:-570}
 read -r -a trees <<< "${TREES:?TREES: the packed trees, baseline first}"
+DEVRUN=${COAST_DEVRUN:-.devrun}
+for t in "${trees[@]}"; do
+  [ -f "$DEVRUN/$t.tar.xz" ] || { echo "gpu_call.sh: $DEVRUN/$t.tar.xz missing (bench/gpu_stage.sh $t BUILD)" >&2; exit 2; }
+done
+: "${OUT:?OUT: the folder the results go to (the device tool sets it)}"
 base=${trees[0]} top=${trees[${#trees[@]}-1]}
 left() { echo $((BUDGET - ($(date +%s) - T0))); }
 need() { [ "$(left)" -ge "$1" ] || { echo "SKIP $2 ($(left) s left)" | tee -a "$OUT/summary.txt"; return 1; }; }
 R=$PWD
-C=/tmp/coast_trees L=/tmp/logs W=/tmp/w
+work=${COAST_CALL_WORK:-/tmp/coast_call}
+C=$work/trees L=$work/logs W=$work/w
 mkdir -p $C $L $W
-for t in "${trees[@]}"; do tar xJf ".devrun/$t.tar.xz" -C $C; done
+for t in "${trees[@]}"; do tar xJf "$DEVRUN/$t.tar.xz" -C $C || exit 1; done
 export LD_LIBRARY_PATH=$C/$base/lib
-DEF=${DEF:-$R/.devrun/def/CaseDambreak_Def.xml}
+DEF=${DEF:-$DEVRUN/def/CaseDambreak_Def.xml}
 nvidia-smi --query-gpu=name,clocks.sm,clocks.max.sm,temperature.gpu,power.draw --format=csv | tee "$OUT/summary.txt"
-( cuobjdump -sass $C/$top/bin/sphcore > /tmp/sass.txt 2>&1; gzip -c /tmp/sass.txt > "$OUT/sass_$top.txt.gz" ) &
+( cuobjdump -sass $C/$top/bin/sphcore > $work/sass.txt 2>&1; gzip -c $work/sass.txt > "$OUT/sass_$top.txt.gz" ) &
 bench() {  # bench TREE LABEL CELLMODE SPLITX SIZES [TIMEOUT]
   SPHCORE=$C/$1/bin/sphcore CELLMODE=$3 CELLSPLITX=$4 SIZES=$5 COAST_BENCH_TIMEOUT=${6:-200} \
     bash "$R/bench/gpu_bench.sh" $C/$base/bin $W "gencase:$DEF" 2>&1 | grep dambreak | sed "s/^/$1 $2 /" |
@@ -55,18 +61,18 @@ if need 140 ncu; then
   timeout 120 ncu --clock-control none --launch-skip 300 --launch-count 22 --section SpeedOfLight \
     --section LaunchStats --section Occupancy --section ComputeWorkloadAnalysis --section MemoryWorkloadAnalysis \
     --section WarpStateStats --section InstructionStats \
-    $C/$top/bin/sphcore -gpu $W/dp0.0047/CaseDambreak /tmp/ncuout -tmax:0.004 -tout:0.004 > $L/ncu.txt 2>&1
+    $C/$top/bin/sphcore -gpu $W/dp0.0047/CaseDambreak $work/ncuout -tmax:0.004 -tout:0.004 > $L/ncu.txt 2>&1
   echo "ncu rc=$?" >> "$OUT/summary.txt"
 fi
 if need 50 3.3M; then bench "$base" half1 half 1 0.003:0.03; bench "$top" "$1x$2" "$1" "$2" 0.003:0.03; fi
 if need 40 3.3M; then bench "$top" half1 half 1 0.003:0.03; fi
 if need 25 phases; then
   for t in "$base" "$top"; do
-    COAST_GPU_PHASES=1 $C/$t/bin/sphcore -gpu $W/dp0.0047/CaseDambreak /tmp/ph_$t -tmax:0.05 -tout:0.05 > $L/phases_$t.log 2>&1
+    COAST_GPU_PHASES=1 $C/$t/bin/sphcore -gpu $W/dp0.0047/CaseDambreak $work/ph_$t -tmax:0.05 -tout:0.05 > $L/phases_$t.log 2>&1
     { echo "phases $t:"; grep -A14 "GPU phases" $L/phases_$t.log; } >> "$OUT/summary.txt"
   done
 fi
 if need 45 12.6M; then bench "$base" half1 half 1 0.0019:0.015 40; fi
 wait
-tar czf "$OUT/logs.tar.gz" -C /tmp logs
+tar czf "$OUT/logs.tar.gz" -C $work logs
 echo "elapsed $(( $(date +%s) - T0 )) s" | tee -a "$OUT/summary.txt"

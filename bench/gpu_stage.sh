@@ -3,14 +3,20 @@
 # compiler cache: .devrun/NAME.tar.xz holds NAME/bin (sphcore, sphcore_gpu_tests; with -tools also gencase,
 # partstats, dambreak_box) and, with -tools, NAME/lib (the shared libraries they need beyond the C/C++ runtime).
 # bench/gpu_call.sh unpacks and runs them. .devrun is ignored (.gitignore): name its files in the call's `carry`.
-#   bench/gpu_stage.sh NAME [BUILD_DIR] [-tools]
+#   [COAST_DEVRUN=dir] bench/gpu_stage.sh NAME [BUILD_DIR] [-tools]
 set -euo pipefail
 [[ $# -ge 1 ]] || { echo "usage: $0 NAME [BUILD_DIR] [-tools]" >&2; exit 2; }
 root=$(cd "$(dirname "$0")/.." && pwd)
 name=$1 build=${2:-$root/build} tools=${3:-}
+devrun=${COAST_DEVRUN:-$root/.devrun}
+[[ $name =~ ^[A-Za-z0-9_-]+$ ]] || { echo "$0: NAME: letters, digits, '_' and '-' only, not '$name'" >&2; exit 2; }
+[[ -z $tools || $tools == -tools ]] || { echo "$0: expected -tools or nothing, not '$tools'" >&2; exit 2; }
+for b in sphcore/sphcore tests/sphcore/sphcore_gpu_tests; do
+  [[ -x $build/$b ]] || { echo "$0: $build/$b not built (a CUDA build with the tests)" >&2; exit 1; }
+done
 stage=$(mktemp -d)
 trap 'rm -rf "$stage"' EXIT
-mkdir -p "$stage/$name/bin" "$root/.devrun"
+mkdir -p "$stage/$name/bin" "$devrun"
 cp "$build/sphcore/sphcore" "$build/tests/sphcore/sphcore_gpu_tests" "$stage/$name/bin/"
 if [[ $tools == -tools ]]; then
   bins=("$build/gencase/gencase" "$build/tools/partstats" "$build/bench/dambreak_box")
@@ -22,7 +28,7 @@ if [[ $tools == -tools ]]; then
 fi
 # The dam break's definition, which the device needs and ../shared (not carried) holds; ignored, never committed.
 def=$root/../shared/reference/dambreak_full/CaseDambreak_Def.xml
-if [[ -f $def ]]; then mkdir -p "$root/.devrun/def" && cp "$def" "$root/.devrun/def/"; fi
-tar cJf "$root/.devrun/$name.tar.xz.tmp" -C "$stage" "$name"
-mv "$root/.devrun/$name.tar.xz.tmp" "$root/.devrun/$name.tar.xz"
-echo "$root/.devrun/$name.tar.xz: $(du -h "$root/.devrun/$name.tar.xz" | cut -f1) ($(git -C "$root" log --oneline -1 | cut -c1-60))"
+if [[ -f $def ]]; then mkdir -p "$devrun/def" && cp "$def" "$devrun/def/"; fi
+tar cJf "$devrun/$name.tar.xz.tmp" -C "$stage" "$name"
+mv "$devrun/$name.tar.xz.tmp" "$devrun/$name.tar.xz"
+echo "$devrun/$name.tar.xz: $(du -h "$devrun/$name.tar.xz" | cut -f1) ($(git -C "$root" log --oneline -1 | cut -c1-60))"

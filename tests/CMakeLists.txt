@@ -37,6 +37,11 @@ if(CLANGXX_PROGRAM)
   set_tests_properties(fuzz.readers_libfuzzer PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
+# The device-call scripts of bench/ (packing, bad input, a call short of time); skipped without a CUDA build.
+add_test(NAME bench.gpu_call_scripts
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/gpu_call_scripts_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(bench.gpu_call_scripts PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 add_subdirectory(sphcore)
 add_subdirectory(gencase)
 add_subdirectory(postproc)
