@@ -14,7 +14,7 @@
 # and the first touch of its buffers, are spread over the parts as in a real run.
 #   read (page cache): the typed reader (postproc's readSnapshot) on the parts just read once (warm)
 #   read (cold)      : the same after dropping these files from the page cache (dd iflag=nocache; not on tmpfs)
-#   dd               : NPARTS files of the .vtk's size, without and with fdatasync
+#   dd               : NPARTS files of the .vtk's size, without and with fdatasync, and with O_DIRECT
 set -euo pipefail
 
 usage() { echo "usage: $0 OUTDIR [NPARTS] [NPARTICLES]" >&2; exit 2; }
@@ -109,6 +109,11 @@ dd_files() {  # name dd-flags...
 }
 dd_files "dd .vtk size (no sync)"
 dd_files "dd .vtk size (fdatasync)" conv=fdatasync
+# partvtk writes its .vtk with O_DIRECT where the file system takes it: the same way, where dd can.
+if dd if=/dev/zero of="$OUT/.ddprobe" bs=4096 count=1 oflag=direct status=none 2>/dev/null; then
+    dd_files "dd .vtk size (O_DIRECT)" oflag=direct
+fi
+rm -f "$OUT/.ddprobe"
 
 echo
 echo "postproc_bench: $N parts x $NP particles ($((BYTES_IN / N / 1000000)) MB per Part file in, .vtk $((VTK_SIZE / 1000000)) MB), OUTDIR $OUT ($FSTYPE)"

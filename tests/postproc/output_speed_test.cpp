@@ -6,6 +6,8 @@
 #include <fstream>
 #include <random>
 
+#include <unistd.h>
+
 #include "case_blocks.h"
 #include "coast/legacy_vtk_writer.h"
 #include "large_buffer.h"
@@ -22,7 +24,9 @@ namespace {
 
 std::string fileText(const fs::path& p) {
     std::ifstream f(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(f), {});
+    std::string s(fs::file_size(p), '\0');
+    f.read(s.data(), static_cast<std::streamsize>(s.size()));
+    return s;
 }
 
 PointCloud randomCloud(size_t n, std::mt19937& rng, bool fields) {
@@ -56,23 +60,35 @@ PointCloud randomCloud(size_t n, std::mt19937& rng, bool fields) {
 }  // namespace
 
 TEST(LegacyVtkStreamed, SameBytesAsTheInMemoryWriter) {
-    fs::path out = test::scratchDir("legacy_stream");
+    // The build's disk (O_DIRECT) and, where there is one, tmpfs, which takes unaligned direct writes too.
+    std::vector<fs::path> dirs{test::scratchDir("legacy_stream")};
+    if (fs::is_directory("/dev/shm")) {
+        dirs.push_back(fs::path("/dev/shm") / ("coast_legacy_stream_" + std::to_string(::getpid())));
+        fs::create_directories(dirs.back());
+    }
     std::mt19937 rng(7);
     std::vector<char> scratch;
-    // Empty, one point, and sizes around the 1 MiB swap block (262144 floats) for every field layout.
-    for (size_t n : {size_t(0), size_t(1), size_t(5), size_t(87381), size_t(262144), size_t(300001)}) {
-        for (int layout = 0; layout < 3; ++layout) {
-            SCOPED_TRACE("n = " + std::to_string(n) + ", layout " + std::to_string(layout));
-            PointCloud c = randomCloud(n, rng, layout > 0);
-            if (layout == 2) c.fields.resize(1);  // SCALARS only, no FIELD block
-            const fs::path f = out / "c.vtk";
-            writeLegacyVtk(f.string(), c, scratch);
-            EXPECT_EQ(fileText(f), legacyVtkBytes(c));
+    for (const fs::path& out : dirs) {
+        // Empty, one point, a file of one 4 KiB block and a bit, and sizes around the 4 MiB staging buffers
+        // (1,048,576 floats; the fields' text lines leave the arrays unaligned to them), up to several swaps.
+        for (size_t n : {size_t(0), size_t(1), size_t(5), size_t(100), size_t(349525), size_t(1048576),
+                         size_t(1048577), size_t(2100001)}) {
+            for (int layout = 0; layout < (n > 1048577 ? 2 : 3); ++layout) {
+                SCOPED_TRACE(out.string() + ": n = " + std::to_string(n) + ", layout " + std::to_string(layout));
+                PointCloud c = randomCloud(n, rng, layout > 0);
+                if (layout == 2) c.fields.resize(1);  // SCALARS only, no FIELD block
+                const fs::path f = out / "c.vtk";
+                writeLegacyVtk(f.string(), c, scratch);
+                const std::string want = legacyVtkBytes(c);
+                EXPECT_EQ(fs::file_size(f), want.size());  // the padding of the last block truncated away
+                EXPECT_TRUE(fileText(f) == want);
+            }
         }
+        size_t left = 0;  // no temporary left beside the file
+        for (auto& e : fs::directory_iterator(out)) left += e.path().filename() != "c.vtk";
+        EXPECT_EQ(left, 0u);
     }
-    size_t left = 0;  // no temporary left beside the file
-    for (auto& e : fs::directory_iterator(out)) left += e.path().filename() != "c.vtk";
-    EXPECT_EQ(left, 0u);
+    if (dirs.size() > 1) fs::remove_all(dirs.back());
 }
 
 TEST(EquationOfState, FastPressureEqualsPowOnEveryFloatDensity) {
