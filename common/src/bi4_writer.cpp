@@ -3,6 +3,7 @@
 
 #include "coast/atomic_file.h"
 #include "coast/bi4_file.h"
+#include "coast/staged_file_writer.h"
 
 namespace coast::bi4 {
 
@@ -55,11 +56,12 @@ public:
 
 class FileOut : public Out {
 public:
-    explicit FileOut(AtomicFile& f) : f_(f) {}
-    void put(const void* p, size_t n) override { f_.write(p, n); }
+    FileOut(AtomicFile& f, PageCache cache) : w_(f, cache) {}
+    void put(const void* p, size_t n) override { w_.put(p, n); }
+    void finish() { w_.finish(); }
 
 private:
-    AtomicFile& f_;
+    StagedFileWriter w_;
 };
 
 void checkWritable(const Item& it) {
@@ -154,12 +156,13 @@ std::vector<uint8_t> serialize(const File& f, SizeMode mode) {
     return std::move(o.bytes);
 }
 
-void writeFile(const File& f, const std::string& path, SizeMode mode) {
+void writeFile(const File& f, const std::string& path, SizeMode mode, PageCache cache) {
     bool si64 = chooseSi64(f, mode);
     for (const auto& it : f.items) checkWritable(it);
     AtomicFile af(path);
-    FileOut o(af);
+    FileOut o(af, cache);
     writeAll(o, f, si64);
+    o.finish();
     af.commit();
 }
 

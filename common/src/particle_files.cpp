@@ -253,8 +253,8 @@ bi4::File makePartDataFile(const PartRootInfo& info, const PartState& state, con
 }
 
 void writePartDataFile(const std::string& path, const PartRootInfo& info, const PartState& state,
-                       const PartArraysView& a) {
-    bi4::writeFile(makePartDataFile(info, state, a), path);
+                       const PartArraysView& a, PageCache cache) {
+    bi4::writeFile(makePartDataFile(info, state, a), path, bi4::SizeMode::Auto, cache);
 }
 
 PartHead readPartHead(const std::string& path) {

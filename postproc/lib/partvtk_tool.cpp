@@ -121,7 +121,7 @@ int run(const ToolOptions& opt) {
         if (!vtp.empty())
             writingVtp = std::async(std::launch::async, [&, vtp, c = &cloud] { writeVtp(vtp, *c, vtpCache); }).share();
         writing = std::async(std::launch::async, [&, vtk, csv, done, i, c = &cloud, vtpDone = writingVtp] {
-            if (!vtk.empty()) writeLegacyVtk(vtk, *c, swapBuffer);
+            if (!vtk.empty()) writeLegacyVtk(vtk, *c, PageCache::Bypass, &swapBuffer);
             if (!csv.empty()) writeParticleCsv(csv, *c);
             if (vtpDone.valid()) vtpDone.wait();  // the part is done when its .vtp is
             progress.step(i + 1, done);

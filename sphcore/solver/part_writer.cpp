@@ -174,7 +174,7 @@ void PartWriter::writePart(uint32_t cpart, double time, uint32_t step, const Par
 void PartWriter::write(const PartJob& job) const {
     const bool dbl = lc_.config.savePosDouble;
     writePartDataFile(dir_ + "/" + partFileName(job.cpart), root_, job.st,
-                      PartArraysView{job.idp, job.posd, job.posf, job.vel, job.rho});
+                      PartArraysView{job.idp, job.posd, job.posf, job.vel, job.rho}, PageCache::Bypass);
     if (csv_) writeCsv(job);
     if (!vtkDir_.empty()) writeVtk(job);
     PartRootInfo headRoot = root_;
@@ -201,7 +201,7 @@ void PartWriter::writeVtk(const PartJob& job) const {
     cloud.fields.push_back({"Vel", "m/s", 3, job.vel});
     cloud.fields.push_back({"Rho", "kg/m^3", 1, job.rho});
     cloud.fields.push_back({"Type", "", 1, std::move(type)});
-    writeLegacyVtk(partSeriesName(vtkDir_ + "/PartVtk", job.cpart, ".vtk"), cloud);
+    writeLegacyVtk(partSeriesName(vtkDir_ + "/PartVtk", job.cpart, ".vtk"), cloud, PageCache::Bypass);
 }
 
 void PartWriter::writeCsv(const PartJob& job) const {

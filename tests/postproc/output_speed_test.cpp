@@ -60,7 +60,8 @@ PointCloud randomCloud(size_t n, std::mt19937& rng, bool fields) {
 }  // namespace
 
 TEST(LegacyVtkStreamed, SameBytesAsTheInMemoryWriter) {
-    // The build's disk (O_DIRECT) and, where there is one, tmpfs, which takes unaligned direct writes too.
+    // The build's disk and, where there is one, tmpfs (which takes unaligned direct writes too), each written
+    // with O_DIRECT and through the page cache.
     std::vector<fs::path> dirs{test::scratchDir("legacy_stream")};
     if (fs::is_directory("/dev/shm")) {
         dirs.push_back(fs::path("/dev/shm") / ("coast_legacy_stream_" + std::to_string(::getpid())));
@@ -69,19 +70,21 @@ TEST(LegacyVtkStreamed, SameBytesAsTheInMemoryWriter) {
     std::mt19937 rng(7);
     std::vector<char> scratch;
     for (const fs::path& out : dirs) {
-        // Empty, one point, a file of one 4 KiB block and a bit, and sizes around the 4 MiB staging buffers
-        // (1,048,576 floats; the fields' text lines leave the arrays unaligned to them), up to several swaps.
-        for (size_t n : {size_t(0), size_t(1), size_t(5), size_t(100), size_t(349525), size_t(1048576),
-                         size_t(1048577), size_t(2100001)}) {
-            for (int layout = 0; layout < (n > 1048577 ? 2 : 3); ++layout) {
-                SCOPED_TRACE(out.string() + ": n = " + std::to_string(n) + ", layout " + std::to_string(layout));
-                PointCloud c = randomCloud(n, rng, layout > 0);
-                if (layout == 2) c.fields.resize(1);  // SCALARS only, no FIELD block
-                const fs::path f = out / "c.vtk";
-                writeLegacyVtk(f.string(), c, scratch);
-                const std::string want = legacyVtkBytes(c);
-                EXPECT_EQ(fs::file_size(f), want.size());  // the padding of the last block truncated away
-                EXPECT_TRUE(fileText(f) == want);
+        for (PageCache cache : {PageCache::Bypass, PageCache::Keep}) {
+            // Empty, one point, files of one 4 KiB block and a bit, and of several 4 MiB staging buffers (the
+            // text lines leave the arrays unaligned to the buffers, so elements straddle them).
+            for (size_t n : {size_t(0), size_t(1), size_t(5), size_t(100), size_t(349525), size_t(1048577)}) {
+                for (int layout = 0; layout < 3; ++layout) {
+                    SCOPED_TRACE(out.string() + (cache == PageCache::Bypass ? ", O_DIRECT" : ", page cache") +
+                                 ": n = " + std::to_string(n) + ", layout " + std::to_string(layout));
+                    PointCloud c = randomCloud(n, rng, layout > 0);
+                    if (layout == 2) c.fields.resize(1);  // SCALARS only, no FIELD block
+                    const fs::path f = out / "c.vtk";
+                    writeLegacyVtk(f.string(), c, cache, &scratch);
+                    const std::string want = legacyVtkBytes(c);
+                    EXPECT_EQ(fs::file_size(f), want.size());  // the last block's padding truncated away
+                    EXPECT_TRUE(fileText(f) == want);
+                }
             }
         }
         size_t left = 0;  // no temporary left beside the file

@@ -43,6 +43,8 @@ TEST(Bi4Reference, EveryFileRewritesByteIdentical) {
         auto out = coast::test::scratchDir("rewrite") / p.filename();
         bi4::writeFile(f, out.string());
         EXPECT_EQ(coast::test::readBytes(out), original);
+        bi4::writeFile(f, out.string(), bi4::SizeMode::Auto, PageCache::Bypass);  // O_DIRECT, the last block padded
+        EXPECT_EQ(coast::test::readBytes(out), original);
     }
 }
 
@@ -195,5 +197,12 @@ TEST(Bi4Reference, FullDambreakCaseBi4) {
     EXPECT_EQ(f.info().caseNfixed, 43186u);
     EXPECT_EQ(f.info().caseNfluid, 128310u);
     EXPECT_EQ(f.info().caseNp, xml.particles().np());
-    EXPECT_EQ(bi4::serialize(bi4::readFile(out.string())), coast::test::readBytes(out));
+    const std::vector<uint8_t> original = coast::test::readBytes(out);
+    const bi4::File whole = bi4::readFile(out.string());
+    EXPECT_EQ(bi4::serialize(whole), original);
+    // 7 MB: the staged writer's two 4 MiB buffers each written, with O_DIRECT and through the page cache.
+    for (PageCache cache : {PageCache::Bypass, PageCache::Keep}) {
+        bi4::writeFile(whole, (dir / "rewritten.bi4").string(), bi4::SizeMode::Auto, cache);
+        EXPECT_TRUE(coast::test::readBytes(dir / "rewritten.bi4") == original);
+    }
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "coast/bi4_item.h"
+#include "coast/staged_file_writer.h"
 
 namespace coast::bi4 {
 
@@ -70,7 +71,8 @@ uint64_t itemSize(const Item& it, bool si64);
 enum class SizeMode { Auto, Bits32, Bits64 };
 
 // Writes a container atomically (temporary file then rename). Every array must be loaded.
-void writeFile(const File& f, const std::string& path, SizeMode mode = SizeMode::Auto);
+void writeFile(const File& f, const std::string& path, SizeMode mode = SizeMode::Auto,
+               PageCache cache = PageCache::Keep);
 std::vector<uint8_t> serialize(const File& f, SizeMode mode = SizeMode::Auto);
 
 // Appends top-level items to an appended file, creating it with `code` when absent; atomic.

@@ -91,8 +91,9 @@ struct PartArraysView {
 };
 // Builds the root item of a Case.bi4/Part file (arrays are views: keep them alive while writing).
 bi4::File makePartDataFile(const PartRootInfo& info, const PartState& state, const PartArraysView& a);
+// PageCache::Bypass for a series of Part files (the solver's), Keep for one that is read again soon (Case.bi4).
 void writePartDataFile(const std::string& path, const PartRootInfo& info, const PartState& state,
-                       const PartArraysView& a);
+                       const PartArraysView& a, PageCache cache = PageCache::Keep);
 
 // data/Part_Head.ibi4 (spec §2.9).
 struct PartHead {
