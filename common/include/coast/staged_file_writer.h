@@ -15,7 +15,7 @@ enum class PageCache { Keep, Bypass };
 
 // Bytes for an AtomicFile staged in two aligned 4 MiB buffers and written in whole blocks, one buffer by a task
 // while the other is filled. With PageCache::Bypass they are written with O_DIRECT (over 100 files of 90 MB,
-// 2.2-4× faster than buffered on our VM, bench/RESULTS.md), or buffered where the file system refuses it; finish()
+// 1.6-4× faster than buffered on our VM, bench/RESULTS.md), or buffered where the file system refuses it; finish()
 // then pads the last block and truncates the file to its length. The commit is left to the caller.
 class StagedFileWriter {
 public:
