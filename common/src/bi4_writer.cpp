@@ -34,7 +34,7 @@ uint64_t arrayDefSize(const Array& a, bool si64) {
     return strSize(kArrayTag) + strSize(a.name) + 4 + 4 + (si64 ? 16 : 8);
 }
 
-// Collects bytes into a buffer and hands them to a sink in large pieces.
+// Where a container's bytes go: a vector (serialize) or a file through StagedFileWriter (writeFile).
 class Out {
 public:
     virtual ~Out() = default;

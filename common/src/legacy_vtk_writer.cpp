@@ -1,13 +1,11 @@
 #include "coast/legacy_vtk_writer.h"
 
-
 #include <bit>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
 
 #include "coast/atomic_file.h"
-#include "coast/error.h"
 #include "coast/staged_file_writer.h"
 
 namespace coast {

@@ -34,7 +34,6 @@ public:
     char* room(size_t& available);
     void advance(size_t n) { fill_ += n; }
     void finish();
-    bool direct() const { return direct_; }
 
 private:
     [[noreturn]] void fail() const;
