@@ -4,7 +4,7 @@
 # step and the SASS. Run on the device machine from the repository root, with .devrun carried (bench/gpu_stage.sh
 # packs each tree; the first packed with -tools). Each section is skipped, and says so, when the time left under
 # BUDGET seconds is too short for it, so a call never outlives its limit; results land in $OUT.
-#   TREES="old new" [BUDGET=570] [BEST="third 2"] [TESTS_S=170] [DEF=.devrun/def/CaseDambreak_Def.xml] \
+#   TREES="old new" [BUDGET=570] [BEST="third 2"] [TESTS_S=170] [SHAPES="half 1,third 2"] [DEF=.devrun/def/CaseDambreak_Def.xml] \
 #     [COAST_DEVRUN=.devrun] [COAST_CALL_WORK=/tmp/coast_call] bash bench/gpu_call.sh
 # The last tree of TREES is the one tested, profiled and run at the large sizes; the first is the baseline.
 # Call it as: run(command="TREES='old new' bash bench/gpu_call.sh", carry=[".devrun/old.tar.xz", ".devrun/new.tar.xz",
@@ -40,9 +40,10 @@ if need 250 tests; then
   echo "gpu tests of $top: rc=$?" >> "$OUT/summary.txt"
   grep -E "^\[  (PASSED|FAILED|SKIPPED) |front|FAILED" $L/gputests.log | tee -a "$OUT/summary.txt" | tail -30
 fi
+IFS=, read -r -a SHAPES <<< "${SHAPES:-half 1,half 2,third 1,third 2}"
 if need 120 shapes; then
   for rep in ${REPS:-1}; do
-    for s in "half 1" "half 2" "third 1" "third 2"; do
+    for s in "${SHAPES[@]}"; do
       set -- $s
       for t in "${trees[@]}"; do bench "$t" "$1x$2" "$1" "$2" 0.0047:0.05; done
     done

@@ -138,14 +138,16 @@ TEST(GpuAgreement, UnknownPassIsRefused) {
     unsetenv("COAST_GPU_PASS");
 }
 
-// The 2-D dam break with laminar+SPS, Symplectic, Wendland, Molteni diffusion and Shepard every 30 steps.
+// The 2-D dam break with laminar+SPS, Symplectic, Wendland, Molteni diffusion and Shepard every 30 steps, to
+// 0.4 s: the front strikes the far wall at 0.5 s, and there a change of rounding alone (the same physics
+// reassociated, CPU against CPU) moved the kinetic energy by 0.40%, against 0.03% at 0.4 s.
 static void damBreak2DSps(const std::string& name) {
     const double dp = 0.01;
     test::BoxCase c(dp, true);
     c.tankWalls({0, 0, 0}, {1.6, 0, 0.6}, 2);
     c.fluidBlock({dp, 0, dp}, {0.4, 0, 0.3});
     for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "2"}, {"Visco", "1e-6"},
-                        {"DensityDT", "1"}, {"ShepardSteps", "30"}, {"TimeMax", "0.5"}, {"TimeOut", "0.5"}})
+                        {"DensityDT", "1"}, {"ShepardSteps", "30"}, {"TimeMax", "0.4"}, {"TimeOut", "0.4"}})
         c.parameter(k, v);
     compareDamBreak(c, name, 1000 * dp * dp);
 }
