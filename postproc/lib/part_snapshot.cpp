@@ -1,5 +1,7 @@
 #include "part_snapshot.h"
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <limits>
 
@@ -50,6 +52,40 @@ float EquationOfState::pressure(float rhop) const {
         if (flo == fhi && std::isfinite(flo)) return flo;
     }
     return static_cast<float>(b * (std::pow(x, gamma) - 1.0));
+}
+
+void EquationOfState::pressures(const float* rhop, size_t n, float* out) const {
+    if (!(gamma >= 1 && gamma <= 16 && gamma == std::floor(gamma))) {
+        for (size_t k = 0; k < n; ++k) out[k] = pressure(rhop[k]);
+        return;
+    }
+    // pressure()'s power by squaring, one step at a time over a block (each step a vector loop), then its
+    // interval test; a density whose ends differ, or outside pressure()'s range, is done by pressure() itself.
+    constexpr size_t kBlock = 256;
+    const int g = static_cast<int>(gamma);
+    double x[kBlock], p[kBlock], base[kBlock];
+    for (size_t k0 = 0; k0 < n; k0 += kBlock) {
+        const size_t m = std::min(kBlock, n - k0);
+        const float* r = rhop + k0;
+        float* o = out + k0;
+        for (size_t k = 0; k < m; ++k) x[k] = static_cast<double>(r[k]) / rhop0, p[k] = 1, base[k] = x[k];
+        for (int e = g; e; e >>= 1) {
+            if (e & 1)
+                for (size_t k = 0; k < m; ++k) p[k] *= base[k];
+            if (e > 1)
+                for (size_t k = 0; k < m; ++k) base[k] *= base[k];
+        }
+        for (size_t k = 0; k < m; ++k) {
+            const double d = std::fabs(p[k]) * 0x1p-47;
+            const float flo = static_cast<float>(b * ((p[k] - d) - 1.0)), fhi = static_cast<float>(b * ((p[k] + d) - 1.0));
+            o[k] = flo;
+            const double ax = std::fabs(x[k]);
+            // Reused: 1 where pressure() decides (the ends differ, or outside its range); & keeps it branch-free.
+            base[k] = ((flo == fhi) & (std::fabs(flo) <= FLT_MAX) & (ax >= 1e-15) & (ax <= 1e15)) ? 0.0 : 1.0;
+        }
+        for (size_t k = 0; k < m; ++k)
+            if (base[k] != 0) o[k] = pressure(r[k]);
+    }
 }
 
 }  // namespace coast::post

@@ -43,6 +43,19 @@ public:
             const size_t cell = size_t((c[2] * dims[1] + c[1]) * dims[0] + c[0]);
             return {list + begin[cell], list + begin[cell + 1]};
         }
+        // The cell near() looks up, for n positions (3 coordinates each) at once: integer-valued doubles
+        // throughout (cells < 2^22), so the loop is one the compiler vectorises. near(p) = list(cell(p)).
+        void cells(const double* p, size_t n, uint32_t* out) const {
+            const double d0 = double(dims[0]), d1 = double(dims[1]);
+            for (size_t j = 0; j < n; ++j) {
+                double c[3];
+                for (int k = 0; k < 3; ++k)
+                    c[k] = double(static_cast<int32_t>(
+                        std::min(std::max(0.0, (p[3 * j + k] - origin[k]) * inverseSize), extent[k] - 1)));
+                out[j] = static_cast<uint32_t>(static_cast<int32_t>((c[2] * d1 + c[1]) * d0 + c[0]));
+            }
+        }
+        std::span<const uint32_t> listOf(uint32_t cell) const { return {list + begin[cell], list + begin[cell + 1]}; }
     };
     Lookup lookup() const { return lookup_; }
     std::span<const uint32_t> near(const double* p) const { return lookup_.near(p); }

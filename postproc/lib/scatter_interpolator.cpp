@@ -11,10 +11,10 @@ namespace coast::post {
 
 namespace {
 
-// One range of particles scattered into its own sums, in two steps through a small buffer: the pairs
-// (particle, point) within the support, listed without a branch per candidate, then their terms. A loop
-// over each particle's hits mispredicted its count about once a particle, which cost more than the terms.
-// Kernel: one of SphKernel's formulas (w(r)), chosen once per range.
+// One range of particles scattered into its own sums, in steps through small buffers: the pairs (particle,
+// point) within the support, listed without a branch per candidate (a loop over each particle's hits
+// mispredicted its count about once a particle); then the kernel of every pair, in a loop the compiler
+// vectorises; then the terms, particle by particle. Kernel: one of SphKernel's formulas, chosen once per range.
 template <class Kernel> class RangeScatter {
 public:
     RangeScatter(const PartSnapshot& snap, const PointBins& bins, const Kernel& kernel, double support, bool pressure,
@@ -33,9 +33,12 @@ public:
         uint32_t runFirst = 0, runCount = 0;  // ids sharing the decision below (none yet)
         bool runKeep = false;
         float runMass = 0;
+        uint32_t cell[kBlock];
         for (size_t i = i0; i < i1; ++i) {
+            const size_t k = (i - i0) % kBlock;
+            if (k == 0) bins_.cells(&pos[3 * i], std::min(kBlock, i1 - i), cell);  // the next block's cells at once
             const double* p = &pos[3 * i];
-            const auto near = bins_.near(p);
+            const auto near = bins_.listOf(cell[k]);
             if (near.empty()) continue;  // a particle far from every point: one lookup
             // The filter's decision and the mass, asked once per block of ids (a type and mk) where they can be.
             const uint32_t id = idp[i];
@@ -45,20 +48,24 @@ public:
                 if (byBlock) lookup.runOf(id, runFirst, runCount);
             }
             if (!runKeep) continue;
-            const float m = runMass;
+            const double px = p[0], py = p[1], pz = p[2];
             for (size_t c0 = 0; c0 < near.size(); c0 += kHits) {  // in pieces: a list may be long (dense points)
                 const size_t c1 = std::min(near.size(), c0 + kHits);
-                if (n_ + (c1 - c0) > kHits) flush();
+                if (hits_ + (c1 - c0) > kHits || particles_ == kParticles) flush();
+                size_t h = hits_;
                 for (size_t c = c0; c < c1; ++c) {
                     const uint32_t q = near[c];
-                    const double dx = p[0] - pts_[q][0], dy = p[1] - pts_[q][1], dz = p[2] - pts_[q][2];
+                    const double dx = px - pts_[q][0], dy = py - pts_[q][1], dz = pz - pts_[q][2];
                     const double d2 = dx * dx + dy * dy + dz * dz;
-                    particle_[n_] = static_cast<uint32_t>(i);
-                    point_[n_] = q;
-                    mass_[n_] = m;
-                    d2_[n_] = d2;
-                    n_ += d2 < r2_;
+                    point_[h] = q;
+                    d2_[h] = d2;
+                    h += d2 < r2_;
                 }
+                if (h == hits_) continue;
+                particle_[particles_] = static_cast<uint32_t>(i);
+                mass_[particles_] = runMass;
+                end_[particles_++] = static_cast<uint32_t>(h);
+                hits_ = h;
             }
         }
         flush();
@@ -66,25 +73,34 @@ public:
     }
 
 private:
-    static constexpr size_t kHits = 1024;
+    static constexpr size_t kBlock = 256, kHits = 1024, kParticles = 256;
 
     void flush() {
-        for (size_t h = 0; h < n_; ++h) {
-            // KernelSums::add, as the gather path (mass stored as a float there too).
-            const size_t i = particle_[h];
-            if (i != last_) {  // the hits of a particle are consecutive: its values once
-                last_ = i;
-                ++used_;
-                rho_ = rhop_[i];
-                const float* v = &vel_[3 * i];
-                speed_ = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
-                press_ = pressure_ ? double(eos_.pressure(rhop_[i])) : 0.0;
-                volume_ = double(mass_[h]) / rho_;  // m / ρ, the same for all its hits
-            }
-            acc_[point_[h]].add(mass_[h], volume_, kernel_.w(std::sqrt(d2_[h])), &vel_[3 * i], speed_, rho_, press_,
-                                pressure_);
+        const Kernel kernel = kernel_;
+        const size_t hits = hits_, particles = particles_;
+        const double* __restrict d2 = d2_;
+        double* __restrict w = w_;
+        for (size_t h = 0; h < hits; ++h) w[h] = kernel.w(std::sqrt(d2[h]));
+        // Each particle's values once (a long list's pieces repeat a particle: the same values again).
+        for (size_t k = 0; k < particles; ++k) {
+            const size_t i = particle_[k];
+            rho_[k] = rhop_[i];
+            const float* v = &vel_[3 * i];
+            speed_[k] = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+            volume_[k] = double(mass_[k]) / double(rho_[k]);  // m / ρ, the same for all its hits
+            used_ += i != last_;
+            last_ = i;
         }
-        n_ = 0;
+        if (pressure_) eos_.pressures(rho_, particles, press_);
+        size_t h = 0;
+        for (size_t k = 0; k < particles; ++k) {
+            // KernelSums::add, as the gather path (mass stored as a float there too).
+            const float* v = &vel_[3 * size_t(particle_[k])];
+            const double m = mass_[k], volume = volume_[k], speed = speed_[k], rho = rho_[k];
+            const double press = pressure_ ? double(press_[k]) : 0.0;
+            for (const size_t e = end_[k]; h < e; ++h) acc_[point_[h]].add(m, volume, w[h], v, speed, rho, press, pressure_);
+        }
+        hits_ = particles_ = 0;
     }
 
     // Copies, so that the stores into the sums are not taken to alias them.
@@ -97,11 +113,12 @@ private:
     const float* rhop_;
     const bool pressure_;
     KernelSums* acc_;
-    size_t n_ = 0, used_ = 0, last_ = SIZE_MAX;
-    double rho_ = 0, speed_ = 0, press_ = 0, volume_ = 0;  // of particle last_
-    uint32_t particle_[kHits], point_[kHits];
-    float mass_[kHits];
-    double d2_[kHits];
+    size_t hits_ = 0, particles_ = 0, used_ = 0, last_ = SIZE_MAX;  // last_: the last particle counted in used_
+    uint32_t point_[kHits];  // per hit
+    double d2_[kHits], w_[kHits];
+    uint32_t particle_[kParticles], end_[kParticles];  // per particle with hits: index, end of its hits
+    float mass_[kParticles], rho_[kParticles], press_[kParticles];
+    double speed_[kParticles], volume_[kParticles];
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <random>
+#include <vector>
 
 #include <unistd.h>
 
@@ -101,22 +102,39 @@ TEST(EquationOfState, FastPressureEqualsPowOnEveryFloatDensity) {
                                 EquationOfState{-3e4, 1000, 3}, EquationOfState{1e5, 1000, 16},
                                 EquationOfState{1e5, 1000, 7.5}}) {
         SCOPED_TRACE("b = " + std::to_string(eos.b) + ", gamma = " + std::to_string(eos.gamma));
-        size_t bad = 0;
-        for (float r = 900; r <= 1100; r = std::nextafter(r, 2000.0f)) {
+        std::vector<float> rhop;
+        for (float r = 900; r <= 1100; r = std::nextafter(r, 2000.0f)) rhop.push_back(r);
+        std::vector<float> batch(rhop.size());
+        eos.pressures(rhop.data(), rhop.size(), batch.data());  // the batch form, over blocks and a partial last one
+        size_t bad = 0, badBatch = 0;
+        for (size_t k = 0; k < rhop.size(); ++k) {
+            const float r = rhop[k];
             const float ref = static_cast<float>(eos.b * (std::pow(static_cast<double>(r) / eos.rhop0, eos.gamma) - 1.0));
             const float got = eos.pressure(r);
             if (std::memcmp(&ref, &got, sizeof ref) != 0 && ++bad < 5) ADD_FAILURE() << "rhop " << r << ": " << got << " vs " << ref;
+            if (std::memcmp(&ref, &batch[k], sizeof ref) != 0 && ++badBatch < 5)
+                ADD_FAILURE() << "batch, rhop " << r << ": " << batch[k] << " vs " << ref;
         }
         EXPECT_EQ(bad, 0u);
+        EXPECT_EQ(badBatch, 0u);
     }
-    // Far outside: zero, tiny, huge, negative, and not-a-number densities.
+    // Far outside: zero, tiny, huge, negative, and not-a-number densities, one at a time and as one batch.
     const EquationOfState eos{1e5, 1000, 7};
-    for (float r : {0.0f, 1e-30f, 1e-20f, 5e18f, 3e38f, -1000.0f, -1e-3f, INFINITY, -INFINITY}) {
+    const std::vector<float> far{0.0f, 1e-30f, 1e-20f, 5e18f, 3e38f, -1000.0f, -1e-3f, INFINITY, -INFINITY, NAN, 1000.0f};
+    std::vector<float> batch(far.size());
+    eos.pressures(far.data(), far.size(), batch.data());
+    for (size_t k = 0; k < far.size(); ++k) {
+        const float r = far[k];
+        if (std::isnan(r)) {
+            EXPECT_TRUE(std::isnan(eos.pressure(r)));
+            EXPECT_TRUE(std::isnan(batch[k]));
+            continue;
+        }
         const float ref = static_cast<float>(eos.b * (std::pow(static_cast<double>(r) / eos.rhop0, eos.gamma) - 1.0));
         const float got = eos.pressure(r);
         EXPECT_EQ(std::memcmp(&ref, &got, sizeof ref), 0) << r;
+        EXPECT_EQ(std::memcmp(&ref, &batch[k], sizeof ref), 0) << "batch, " << r;
     }
-    EXPECT_TRUE(std::isnan(eos.pressure(NAN)));
 }
 
 TEST(BlockLookup, SameTypesAndMksAsCaseBlocks) {

@@ -2,6 +2,9 @@
 //   coast_postproc_bench_data gen <dir> <nparts> <nparticles>   writes <dir>/Part_NNNN.bi4 + Part_Head.ibi4
 //   coast_postproc_bench_data read <dir>                        reads every part with the typed reader
 //                                                               (postproc's readSnapshot) and prints the times
+//   coast_postproc_bench_data scatter <dir> [rounds]             ScatterInterpolator on one thread over the
+//                                                               first part at the 5,000 points of the links bench
+//                                                               (Wendland, fluid only): ms per measure, pairs
 // The parts are a fluid lattice (one bottom layer of fixed boundary) with velocity and density that vary
 // in space and from part to part, so pressures and interpolated values are not constant.
 #include <chrono>
@@ -11,8 +14,11 @@
 #include <filesystem>
 #include <string>
 
+#include "case_blocks.h"
 #include "part_series.h"
 #include "part_snapshot.h"
+#include "particle_filter.h"
+#include "scatter_interpolator.h"
 #include "synthetic_data.h"
 
 using namespace coast;
@@ -64,12 +70,55 @@ int read(const fs::path& dir) {
     return 0;
 }
 
+// The points of bench/postproc_links_bench.sh: 25 × 20 × 10 over the middle 80% of a lattice of n particles.
+std::vector<std::array<double, 3>> benchPoints(size_t n) {
+    const double L = std::cbrt(static_cast<double>(n)) * 0.01;
+    std::vector<std::array<double, 3>> pts;
+    for (int k = 0; k < 10; ++k)
+        for (int j = 0; j < 20; ++j)
+            for (int i = 0; i < 25; ++i)
+                pts.push_back({0.1 * L + i * 0.8 * L / 25, 0.1 * L + j * 0.8 * L / 20, 0.1 * L + k * 0.8 * L / 10});
+    return pts;
+}
+
+int scatter(const fs::path& dir, int rounds) {
+    post::PartSeries series = post::PartSeries::scan(dir.string());
+    if (series.parts().empty()) { std::fprintf(stderr, "scatter: no parts in %s\n", dir.c_str()); return 1; }
+    post::PartSnapshot s;
+    post::readSnapshot(series.parts().front().path, s);
+    const post::CaseBlocks blocks = post::CaseBlocks::load(dir.string(), "", s.info);
+    post::ParticleFilter filter;
+    filter.setTypes("-all,+fluid");
+    const post::SphKernel kernel(post::KernelKind::Wendland, s.info.h, false);
+    post::ScatterInterpolator scatterer(kernel, post::InterpolationSettings{});
+    scatterer.setThreads(1);
+    scatterer.setPoints(benchPoints(s.size()));
+    std::vector<post::PointValues> values;
+    double best = 1e30, total = 0;
+    for (int r = 0; r < rounds; ++r) {
+        auto t0 = std::chrono::steady_clock::now();
+        scatterer.measure(s, filter, blocks, values);
+        const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        best = std::min(best, dt);
+        total += dt;
+    }
+    size_t pairs = 0;
+    double kernelSum = 0;
+    for (const auto& q : scatterer.sums()) pairs += q.neighbours, kernelSum += q.kernelSum;
+    std::printf("scatter: %zu particles, %zu points, %zu particles used, %zu pairs, sum of kernel sums %.9g, "
+                "best %.2f ms, mean %.2f ms (one thread, %d rounds)\n",
+                s.size(), scatterer.sums().size(), scatterer.particlesUsed(), pairs, kernelSum, 1e3 * best,
+                1e3 * total / rounds, rounds);
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     std::string mode = argc > 1 ? argv[1] : "";
     if (mode == "gen" && argc == 5) return gen(argv[2], std::atoi(argv[3]), std::atol(argv[4]));
     if (mode == "read" && argc == 3) return read(argv[2]);
-    std::fprintf(stderr, "usage: %s gen <dir> <nparts> <nparticles> | read <dir>\n", argv[0]);
+    if (mode == "scatter" && (argc == 3 || argc == 4)) return scatter(argv[2], argc == 4 ? std::atoi(argv[3]) : 10);
+    std::fprintf(stderr, "usage: %s gen <dir> <nparts> <nparticles> | read <dir> | scatter <dir> [rounds]\n", argv[0]);
     return 2;
 }

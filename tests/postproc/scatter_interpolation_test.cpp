@@ -243,6 +243,16 @@ TEST(PointBins, ListsEveryPointWithinReachOfACell) {
     }
     const double nan[3] = {std::numeric_limits<double>::quiet_NaN(), 0, 0};
     EXPECT_TRUE(bins.near(nan).empty());
+    // The batch form finds the same lists: inside, far beyond the grid on every side, and not a number.
+    std::vector<double> pos;
+    for (int t = 0; t < 3000; ++t)
+        for (int k = 0; k < 3; ++k) pos.push_back(t % 7 == 0 ? 1e6 * u(g) - 5e5 : (t % 11 == 0 ? nan[0] : 1.5 * u(g)));
+    std::vector<uint32_t> cells(3000);
+    bins.lookup().cells(pos.data(), 3000, cells.data());
+    for (int t = 0; t < 3000; ++t) {
+        const auto a = bins.near(&pos[3 * t]), b = bins.lookup().listOf(cells[t]);
+        ASSERT_TRUE(a.data() == b.data() && a.size() == b.size()) << "position " << t;
+    }
     // Gauges kilometres apart: the cells grow instead of the grid, and still find their points.
     PointBins sparse;
     sparse.build({{0, 0, 0}, {5000, 3000, 100}}, reach);
