@@ -1,5 +1,7 @@
 #include "particle_fields.h"
 
+#include <algorithm>
+
 #include "large_buffer.h"
 
 namespace coast::post {
@@ -70,7 +72,13 @@ void build(const PartSnapshot& s, const CaseBlocks& blocks, const std::vector<ui
             for (size_t j = 0; j < n; ++j) d[j] = massOf(kp[j]);
         } else if (v == "press") {
             auto& d = fieldArray<float>(f, "Press", "Pa", 1, n);
-            for (size_t j = 0; j < n; ++j) d[j] = eos.pressure(s.rhop[kp[j]]);
+            constexpr size_t kBlock = 256;  // densities gathered a block at a time for the batch form
+            float rho[kBlock];
+            for (size_t j0 = 0; j0 < n; j0 += kBlock) {
+                const size_t m = std::min(kBlock, n - j0);
+                for (size_t j = 0; j < m; ++j) rho[j] = s.rhop[kp[j0 + j]];
+                eos.pressures(rho, m, d.data() + j0);
+            }
         } else if (v == "vol") {
             auto& d = fieldArray<float>(f, "Vol", "m^3", 1, n);
             for (size_t j = 0; j < n; ++j) d[j] = massOf(kp[j]) / s.rhop[kp[j]];
