@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# One device call that measures what a session changed: the GPU tests of the newest tree, the trees against each
-# other per cell shape on the 0.9 M dam break, the forest's 20 s, 12.6 M and 3.3 M, ncu per kernel, the phases of a
-# step and the SASS. Run on the device machine from the repository root, with .devrun carried (bench/gpu_stage.sh
+# One device call that measures what a session changed: the GPU tests of the newest tree, its 0.9 M and 12.6 M dam
+# breaks, ncu per kernel, 0.17 M, the trees against each other per cell shape at 0.9 M, the forest's 20 s, 3.3 M,
+# the phases of a step and the SASS. Run on the device machine from the repository root, with .devrun carried (bench/gpu_stage.sh
 # packs each tree; the first packed with -tools). Each section is skipped, and says so, when the time left under
 # BUDGET seconds is too short for it, so a call never outlives its limit; results land in $OUT.
-#   TREES="old new" [BUDGET=570] [BEST="third 2"] [TESTS_S=170] [SHAPES="half 1,third 2"] [DEF=.devrun/def/CaseDambreak_Def.xml] \
+#   TREES="old new" [BUDGET=570] [BEST="half 1"] [TESTS_S=170] [SHAPES="half 1,third 2"] [DEF=.devrun/def/CaseDambreak_Def.xml] \
 #     [COAST_DEVRUN=.devrun] [COAST_CALL_WORK=/tmp/coast_call] bash bench/gpu_call.sh
 # The last tree of TREES is the one tested, profiled and run at the large sizes; the first is the baseline.
 # Call it as: run(command="TREES='old new' bash bench/gpu_call.sh", carry=[".devrun/old.tar.xz", ".devrun/new.tar.xz",
@@ -40,6 +40,19 @@ if need 250 tests; then
   echo "gpu tests of $top: rc=$?" >> "$OUT/summary.txt"
   grep -E "^\[  (PASSED|FAILED|SKIPPED) |front|FAILED" $L/gputests.log | tee -a "$OUT/summary.txt" | tail -30
 fi
+# What no earlier call measured comes first: the newest tree at 0.9 M (which also makes ncu's case), at 12.6 M
+# with the best cells, ncu, 0.17 M; then the trees against each other, the forest and the rest.
+set -- ${BEST:-half 1}
+if need 60 0.9M; then bench "$top" "$1x$2" "$1" "$2" 0.0047:0.05; fi
+if need 80 12.6M; then bench "$top" "$1x$2" "$1" "$2" 0.0019:0.015 70; fi
+if need 140 ncu; then
+  timeout 120 ncu --clock-control none --launch-skip 300 --launch-count 22 --section SpeedOfLight \
+    --section LaunchStats --section Occupancy --section ComputeWorkloadAnalysis --section MemoryWorkloadAnalysis \
+    --section WarpStateStats --section InstructionStats \
+    $C/$top/bin/sphcore -gpu $W/dp0.0047/CaseDambreak $work/ncuout -tmax:0.004 -tout:0.004 > $L/ncu.txt 2>&1
+  echo "ncu rc=$?" >> "$OUT/summary.txt"
+fi
+if need 40 0.17M; then bench "$top" "$1x$2" "$1" "$2" 0.0085:0.1; fi
 IFS=, read -r -a SHAPES <<< "${SHAPES:-half 1,half 2,third 1,third 2}"
 if need 120 shapes; then
   for rep in ${REPS:-1}; do
@@ -49,31 +62,21 @@ if need 120 shapes; then
     done
   done
 fi
+set -- ${BEST:-half 1}
 if need 150 forest; then
   SPHCORE=$C/$top/bin/sphcore FOREST=$R/examples/forest_rectilinear/ForestRectilinear_Def.xml FOREST_DPS=0.1 \
     FOREST_TMAX=20 SIZES=" " COAST_BENCH_TIMEOUT=170 bash "$R/bench/gpu_bench.sh" $C/$base/bin $W "gencase:$DEF" 2>&1 |
     grep -v "^case" | sed "s/^/$top forest20 /" | tee -a "$OUT/summary.txt"
   tail -25 $W/forest0.1/out/Run.out > $L/forest20_runout_tail.txt 2>/dev/null
 fi
-set -- ${BEST:-third 2}
-if need 80 12.6M; then bench "$top" "$1x$2" "$1" "$2" 0.0019:0.015 70; fi
-if need 200 12.6M; then bench "$top" half1 half 1 0.0019:0.015 60; fi
-if need 140 ncu; then
-  timeout 120 ncu --clock-control none --launch-skip 300 --launch-count 22 --section SpeedOfLight \
-    --section LaunchStats --section Occupancy --section ComputeWorkloadAnalysis --section MemoryWorkloadAnalysis \
-    --section WarpStateStats --section InstructionStats \
-    $C/$top/bin/sphcore -gpu $W/dp0.0047/CaseDambreak $work/ncuout -tmax:0.004 -tout:0.004 > $L/ncu.txt 2>&1
-  echo "ncu rc=$?" >> "$OUT/summary.txt"
-fi
-if need 50 3.3M; then bench "$base" half1 half 1 0.003:0.03; bench "$top" "$1x$2" "$1" "$2" 0.003:0.03; fi
-if need 40 3.3M; then bench "$top" half1 half 1 0.003:0.03; fi
+if need 50 3.3M; then bench "$base" "$1x$2" "$1" "$2" 0.003:0.03; bench "$top" "$1x$2" "$1" "$2" 0.003:0.03; fi
 if need 25 phases; then
   for t in "$base" "$top"; do
     COAST_GPU_PHASES=1 $C/$t/bin/sphcore -gpu $W/dp0.0047/CaseDambreak $work/ph_$t -tmax:0.05 -tout:0.05 > $L/phases_$t.log 2>&1
     { echo "phases $t:"; grep -A14 "GPU phases" $L/phases_$t.log; } >> "$OUT/summary.txt"
   done
 fi
-if need 45 12.6M; then bench "$base" half1 half 1 0.0019:0.015 40; fi
+if need 45 12.6M; then bench "$base" "$1x$2" "$1" "$2" 0.0019:0.015 40; fi
 wait
 tar czf "$OUT/logs.tar.gz" -C $work logs
 echo "elapsed $(( $(date +%s) - T0 )) s" | tee -a "$OUT/summary.txt"
