@@ -31,11 +31,13 @@ void PointBins::build(const std::vector<std::array<double, 3>>& points, double r
         }
     begin_.assign(2, 0);  // without points: one cell with an empty list, where every position lands
     list_.clear();
+    listed_.assign(8, 0);
     lookup_ = Lookup{};
     lookup_.extent = {1, 1, 1};
     lookup_.dims = {1, 1, 1};
     lookup_.begin = begin_.data();
     lookup_.list = list_.data();
+    lookup_.listed = listed_.data();
     if (!any) return;
     if (cellsPerReach < 1) throw UsageError("point bins: cellsPerReach must be at least 1");
     size_ = reach / cellsPerReach;
@@ -99,6 +101,28 @@ void PointBins::build(const std::vector<std::array<double, 3>>& points, double r
     std::copy(begin_.begin(), begin_.end() - 1, fill_.begin());
     for (size_t i = 0; i < points.size(); ++i)
         if (finite(points[i])) forCellsOf(points[i], [&](size_t c) { list_[fill_[c]++] = static_cast<uint32_t>(i); });
+    // The count of cells with a list in every box from the grid's corner (a summed-volume table, one more
+    // layer per axis), so that anyListIn asks about any box of cells with eight reads.
+    const size_t sx = size_t(dims[0]) + 1, sy = size_t(dims[1]) + 1, sz = size_t(dims[2]) + 1;
+    resizeLarge(listed_, sx * sy * sz);
+    std::fill(listed_.begin(), listed_.begin() + sx * sy, 0u);
+    for (size_t z = 1; z < sz; ++z) {
+        uint32_t* plane = &listed_[z * sx * sy];
+        const uint32_t* below = plane - sx * sy;
+        std::fill(plane, plane + sx, 0u);
+        for (size_t y = 1; y < sy; ++y) {
+            uint32_t* row = plane + y * sx;
+            row[0] = 0;
+            uint32_t inRow = 0;  // cells with a list in this row up to x
+            const size_t cell0 = ((z - 1) * size_t(dims[1]) + (y - 1)) * size_t(dims[0]);
+            for (size_t x = 1; x < sx; ++x) {
+                const size_t c = cell0 + x - 1;
+                inRow += begin_[c + 1] > begin_[c];
+                row[x] = inRow + row[x - sx] + below[y * sx + x] - below[(y - 1) * sx + x];
+            }
+        }
+    }
+    lookup_.listed = listed_.data();
     lookup_.origin = origin;
     lookup_.dims = dims;
     for (int k = 0; k < 3; ++k) lookup_.extent[k] = static_cast<double>(dims[k]);

@@ -32,6 +32,7 @@ public:
         double inverseSize = 0;
         const uint32_t* begin = nullptr;  // per cell, its first entry in list (cells+1)
         const uint32_t* list = nullptr;
+        const uint32_t* listed = nullptr;  // summed-volume table of the cells with a list, (dims+1) per axis
 
         // The points possibly within reach of p (3 coordinates); empty outside the points' reach (and for
         // NaN). Without a branch: a position beyond the grid is clamped into its outer layer of cells, whose
@@ -56,6 +57,21 @@ public:
             }
         }
         std::span<const uint32_t> listOf(uint32_t cell) const { return {list + begin[cell], list + begin[cell + 1]}; }
+        // Whether some position in the box lo..hi (3 coordinates each; NaN taken as the grid's first cell, as
+        // near() does) has a list: false means every position in it has an empty one.
+        bool anyListIn(const double* lo, const double* hi) const {
+            size_t a[3], b[3];
+            for (int k = 0; k < 3; ++k) {
+                a[k] = size_t(std::min(std::max(0.0, (lo[k] - origin[k]) * inverseSize), extent[k] - 1));
+                b[k] = size_t(std::min(std::max(0.0, (hi[k] - origin[k]) * inverseSize), extent[k] - 1)) + 1;
+            }
+            const size_t sx = size_t(dims[0]) + 1, sxy = sx * (size_t(dims[1]) + 1);
+            auto at = [&](size_t x, size_t y, size_t z) { return listed[z * sxy + y * sx + x]; };
+            // Unsigned wrap-around: the eight terms sum to the box's count, which is below 2^32.
+            const uint32_t n = at(b[0], b[1], b[2]) - at(a[0], b[1], b[2]) - at(b[0], a[1], b[2]) - at(b[0], b[1], a[2]) +
+                               at(a[0], a[1], b[2]) + at(a[0], b[1], a[2]) + at(b[0], a[1], a[2]) - at(a[0], a[1], a[2]);
+            return n != 0;
+        }
     };
     Lookup lookup() const { return lookup_; }
     std::span<const uint32_t> near(const double* p) const { return lookup_.near(p); }
@@ -73,6 +89,7 @@ private:
     std::vector<uint32_t> begin_;  // per cell, its first entry in list_ (size cells+1)
     std::vector<uint32_t> list_;   // point indices by cell, ascending within a cell
     std::vector<uint32_t> fill_;   // build's cursor per cell, kept: moving points rebuild every part
+    std::vector<uint32_t> listed_;  // Lookup::listed
 };
 
 }  // namespace coast::post

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "large_buffer.h"
 #include "parallel_tasks.h"
@@ -34,38 +35,47 @@ public:
         bool runKeep = false;
         float runMass = 0;
         uint32_t cell[kBlock];
-        for (size_t i = i0; i < i1; ++i) {
-            const size_t k = (i - i0) % kBlock;
-            if (k == 0) bins_.cells(&pos[3 * i], std::min(kBlock, i1 - i), cell);  // the next block's cells at once
-            const double* p = &pos[3 * i];
-            const auto near = bins_.listOf(cell[k]);
-            if (near.empty()) continue;  // a particle far from every point: one lookup
-            // The filter's decision and the mass, asked once per block of ids (a type and mk) where they can be.
-            const uint32_t id = idp[i];
-            if (!(id - runFirst < runCount)) {
-                runKeep = filter.keeps(lookup, id, p);
-                runMass = isBoundary(lookup.typeOf(id)) ? massBound : massFluid;
-                if (byBlock) lookup.runOf(id, runFirst, runCount);
-            }
-            if (!runKeep) continue;
-            const double px = p[0], py = p[1], pz = p[2];
-            for (size_t c0 = 0; c0 < near.size(); c0 += kHits) {  // in pieces: a list may be long (dense points)
-                const size_t c1 = std::min(near.size(), c0 + kHits);
-                if (hits_ + (c1 - c0) > kHits || particles_ == kParticles) flush();
-                size_t h = hits_;
-                for (size_t c = c0; c < c1; ++c) {
-                    const uint32_t q = near[c];
-                    const double dx = px - pts_[q][0], dy = py - pts_[q][1], dz = pz - pts_[q][2];
-                    const double d2 = dx * dx + dy * dy + dz * dz;
-                    point_[h] = q;
-                    d2_[h] = d2;
-                    h += d2 < r2_;
+        for (size_t b0 = i0; b0 < i1; b0 += kBlock) {
+            // A block of particles whose box meets no list is passed over whole: in a Part file's order
+            // neighbours follow each other, and most of a part lies far from a few gauges.
+            const size_t m = std::min(kBlock, i1 - b0);
+            const double* bp = &pos[3 * b0];
+            double lo[3], hi[3];
+            boxOf(bp, m, lo, hi);
+            if (!(lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2]) || !bins_.anyListIn(lo, hi)) continue;
+            bins_.cells(bp, m, cell);
+            for (size_t j = 0; j < m; ++j) {
+                const size_t i = b0 + j;
+                const double* p = &bp[3 * j];
+                const auto near = bins_.listOf(cell[j]);
+                if (near.empty()) continue;  // a particle far from every point: one lookup
+                // The filter's decision and the mass, asked once per block of ids (a type and mk) where they can be.
+                const uint32_t id = idp[i];
+                if (!(id - runFirst < runCount)) {
+                    runKeep = filter.keeps(lookup, id, p);
+                    runMass = isBoundary(lookup.typeOf(id)) ? massBound : massFluid;
+                    if (byBlock) lookup.runOf(id, runFirst, runCount);
                 }
-                if (h == hits_) continue;
-                particle_[particles_] = static_cast<uint32_t>(i);
-                mass_[particles_] = runMass;
-                end_[particles_++] = static_cast<uint32_t>(h);
-                hits_ = h;
+                if (!runKeep) continue;
+                const double px = p[0], py = p[1], pz = p[2];
+                for (size_t c0 = 0; c0 < near.size(); c0 += kHits) {  // in pieces: a list may be long (dense points)
+                    const size_t c1 = std::min(near.size(), c0 + kHits);
+                    if (hits_ + (c1 - c0) > kHits || particles_ == kParticles) flush();
+                    size_t h = hits_;
+                    for (size_t c = c0; c < c1; ++c) {
+                        const uint32_t q = near[c];
+                        const double dx = px - pts_[q][0], dy = py - pts_[q][1], dz = pz - pts_[q][2];
+                        const double d2 = dx * dx + dy * dy + dz * dz;
+                        point_[h] = q;
+                        d2_[h] = d2;
+                        h += d2 < r2_;
+                    }
+                    if (h == hits_) continue;
+                    particle_[particles_] = static_cast<uint32_t>(i);
+                    mass_[particles_] = runMass;
+                    end_[particles_++] = static_cast<uint32_t>(h);
+                    hits_ = h;
+                }
             }
         }
         flush();
@@ -73,6 +83,28 @@ public:
     }
 
 private:
+    // The box of m positions (3 coordinates each), NaN left out (its list is empty: the comparisons are
+    // false). Two positions are three pairs of doubles, (x0 y0) (z0 x1) (y1 z1), taken as vectors of two.
+    static void boxOf(const double* p, size_t m, double lo[3], double hi[3]) {
+        typedef double Pair __attribute__((vector_size(16)));
+        Pair l[3], h[3];
+        for (int v = 0; v < 3; ++v) l[v] = Pair{HUGE_VAL, HUGE_VAL}, h[v] = Pair{-HUGE_VAL, -HUGE_VAL};
+        size_t j = 0;
+        for (; j + 2 <= m; j += 2)
+            for (int v = 0; v < 3; ++v) {
+                Pair x;
+                std::memcpy(&x, p + 3 * j + 2 * v, sizeof x);
+                l[v] = x < l[v] ? x : l[v];
+                h[v] = x > h[v] ? x : h[v];
+            }
+        auto lower = [](double a, double b) { return b < a ? b : a; };
+        auto upper = [](double a, double b) { return b > a ? b : a; };
+        lo[0] = lower(l[0][0], l[1][1]), lo[1] = lower(l[0][1], l[2][0]), lo[2] = lower(l[1][0], l[2][1]);
+        hi[0] = upper(h[0][0], h[1][1]), hi[1] = upper(h[0][1], h[2][0]), hi[2] = upper(h[1][0], h[2][1]);
+        for (; j < m; ++j)
+            for (int k = 0; k < 3; ++k) lo[k] = lower(lo[k], p[3 * j + k]), hi[k] = upper(hi[k], p[3 * j + k]);
+    }
+
     static constexpr size_t kBlock = 256, kHits = 1024, kParticles = 256;
 
     void flush() {

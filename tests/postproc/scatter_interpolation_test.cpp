@@ -207,6 +207,78 @@ TEST(ScatterInterpolator, MatchesTheGatherPathAndGivesTheSameBitsOnAnyThreads) {
     EXPECT_EQ(one.particlesUsed(), two.particlesUsed());
 }
 
+// Particles in a Part file's order (a lattice, x fastest) and a few gauges in one corner: most blocks of
+// particles meet no list and are passed over whole; NaN particles sit among them. Every pair still counts.
+TEST(ScatterInterpolator, BlocksFarFromEveryGaugeArePassedOverAndNothingIsLost) {
+    std::mt19937 g(11);
+    std::uniform_real_distribution<float> v(-2, 2), rho(985, 1020);
+    const int side = 40;
+    const double dp = 1.0 / side;
+    PartSnapshot s;
+    s.info = test::syntheticRoot(dp, false, 0, uint32_t(side * side * side));
+    for (int k = 0; k < side; ++k)
+        for (int j = 0; j < side; ++j)
+            for (int i = 0; i < side; ++i) {
+                const uint32_t id = uint32_t(s.idp.size());
+                s.idp.push_back(id);
+                const double nan = std::numeric_limits<double>::quiet_NaN();
+                if (id % 997 == 5) s.pos.insert(s.pos.end(), {nan, j * dp, k * dp});  // NaN, alone or in a row
+                else if (id % 1499 == 7) s.pos.insert(s.pos.end(), {nan, nan, nan});
+                else s.pos.insert(s.pos.end(), {i * dp, j * dp, k * dp});
+                s.vel.insert(s.vel.end(), {v(g), v(g), v(g)});
+                s.rhop.push_back(rho(g));
+            }
+    const std::vector<Point3> points{{0.1, 0.1, 0.1}, {0.12, 0.3, 0.05}, {0.9, 0.1, 0.1}, {0.5, 0.5, 0.95}};
+    const CaseBlocks blocks = CaseBlocks::load("", "", s.info);
+    ParticleFilter filter;
+    filter.setTypes("+all");
+    InterpolationSettings set;
+    const SphKernel kernel(KernelKind::Wendland, s.info.h, false);
+    ScatterInterpolator scatter(kernel, set);
+    scatter.setPoints(points);
+    std::vector<PointValues> values;
+    scatter.measure(s, filter, blocks, values);
+    const std::vector<KernelSums> truth = bruteForce(s, points, kernel, filter, blocks, true);
+    for (size_t q = 0; q < points.size(); ++q) {
+        expectSameSums(scatter.sums()[q], truth[q], "point " + std::to_string(q));
+        EXPECT_GT(truth[q].neighbours, 20u) << "point " << q;
+    }
+    // The gauges reach a small part of the particles: blocks were there to pass over.
+    size_t reached = 0;
+    for (size_t i = 0; i < s.size(); ++i) reached += !scatter.bins().near(&s.pos[3 * i]).empty();
+    EXPECT_LT(reached, s.size() / 4);
+
+    // A block's box from every coordinate of every particle: here only every other particle (odd, or even),
+    // and the very last one (alone at the end of a block), are near a gauge; the others are in the opposite
+    // corner. Both corners, so each coordinate of each is once the box's low end and once its high end.
+    const uint32_t n = 2 * 256 * 3 + 1;
+    const Point3 corners[2] = {{0.88, 0.12, 0.09}, {0.12, 0.88, 0.91}};
+    for (int parity = 0; parity < 2; ++parity)
+        for (int c = 0; c < 2; ++c) {
+            const Point3 near = corners[c], far = corners[1 - c];
+            PartSnapshot t;
+            t.info = s.info;
+            size_t nearCount = 0;
+            for (uint32_t i = 0; i < n; ++i) {
+                t.idp.push_back(i);
+                const double f = 0.002 * (i % 17);
+                const bool isNear = int(i % 2) == parity || i == n - 1;
+                const Point3& at = isNear ? near : far;
+                t.pos.insert(t.pos.end(), {at[0] + f, at[1] - f, at[2] + f});
+                t.vel.insert(t.vel.end(), {v(g), v(g), v(g)});
+                t.rhop.push_back(rho(g));
+                nearCount += isNear;
+            }
+            const std::vector<Point3> gauge{{near[0] + 0.02, near[1] - 0.02, near[2] + 0.01}};
+            ScatterInterpolator one(kernel, set);
+            one.setPoints(gauge);
+            one.measure(t, filter, blocks, values);
+            const std::string where = "parity " + std::to_string(parity) + ", corner " + std::to_string(c);
+            expectSameSums(one.sums()[0], bruteForce(t, gauge, kernel, filter, blocks, true)[0], where);
+            EXPECT_EQ(one.particlesUsed(), nearCount) << where;
+        }
+}
+
 TEST(ScatterInterpolator, MovingPointsAreBinnedAgain) {
     std::mt19937 g(9);
     PartSnapshot s = randomParticles(g, 8000, 0, 1.0 / std::cbrt(8000.0), false);
@@ -252,6 +324,30 @@ TEST(PointBins, ListsEveryPointWithinReachOfACell) {
     for (int t = 0; t < 3000; ++t) {
         const auto a = bins.near(&pos[3 * t]), b = bins.lookup().listOf(cells[t]);
         ASSERT_TRUE(a.data() == b.data() && a.size() == b.size()) << "position " << t;
+    }
+    // anyListIn against every cell of random boxes (inside, straddling the grid's edge, far outside).
+    const PointBins::Lookup lk = bins.lookup();
+    for (int t = 0; t < 2000; ++t) {
+        double lo[3], hi[3];
+        for (int k = 0; k < 3; ++k) {
+            const double a = 1.6 * u(g) - 0.8, b = a + 0.3 * (u(g) + 1) * (t % 5 == 0 ? 10 : 0.2);
+            lo[k] = a, hi[k] = b;
+        }
+        int64_t c0[3], c1[3];
+        for (int k = 0; k < 3; ++k) {
+            auto cellOf = [&](double x) {
+                return int64_t(std::min(std::max(0.0, (x - lk.origin[k]) * lk.inverseSize), lk.extent[k] - 1));
+            };
+            c0[k] = cellOf(lo[k]), c1[k] = cellOf(hi[k]);
+        }
+        bool any = false;
+        for (int64_t z = c0[2]; z <= c1[2] && !any; ++z)
+            for (int64_t y = c0[1]; y <= c1[1] && !any; ++y)
+                for (int64_t x = c0[0]; x <= c1[0] && !any; ++x) {
+                    const size_t c = size_t((z * lk.dims[1] + y) * lk.dims[0] + x);
+                    any = lk.begin[c + 1] > lk.begin[c];
+                }
+        ASSERT_EQ(lk.anyListIn(lo, hi), any) << "box " << t;
     }
     // Gauges kilometres apart: the cells grow instead of the grid, and still find their points.
     PointBins sparse;
