@@ -58,19 +58,23 @@ public:
                 }
                 if (!runKeep) continue;
                 const double px = p[0], py = p[1], pz = p[2];
-                for (size_t c0 = 0; c0 < near.size(); c0 += kHits) {  // in pieces: a list may be long (dense points)
-                    const size_t c1 = std::min(near.size(), c0 + kHits);
-                    if (hits_ + (c1 - c0) > kHits || particles_ == kParticles) flush();
-                    size_t h = hits_;
-                    for (size_t c = c0; c < c1; ++c) {
-                        const uint32_t q = near[c];
+                const uint32_t* list = near.data();
+                for (size_t left = near.size(); left > 0;) {  // in pieces: a list may be long (dense points)
+                    const size_t take = std::min(left, kHits);
+                    if (hits_ + take > kHits || particles_ == kParticles) flush();
+                    const size_t h0 = hits_;
+                    size_t h = h0;
+                    for (size_t c = 0; c < take; ++c) {
+                        const uint32_t q = list[c];
                         const double dx = px - pts_[q][0], dy = py - pts_[q][1], dz = pz - pts_[q][2];
                         const double d2 = dx * dx + dy * dy + dz * dz;
                         point_[h] = q;
                         d2_[h] = d2;
                         h += d2 < r2_;
                     }
-                    if (h == hits_) continue;
+                    list += take;
+                    left -= take;
+                    if (h == h0) continue;
                     particle_[particles_] = static_cast<uint32_t>(i);
                     mass_[particles_] = runMass;
                     end_[particles_++] = static_cast<uint32_t>(h);

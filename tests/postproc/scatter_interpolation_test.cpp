@@ -279,6 +279,40 @@ TEST(ScatterInterpolator, BlocksFarFromEveryGaugeArePassedOverAndNothingIsLost) 
         }
 }
 
+// Gauges far denser than the particles: a cell lists more points than the scatter's buffer holds, so each
+// particle's list goes through in pieces; every pair still counts and each particle is counted once.
+TEST(ScatterInterpolator, ListsLongerThanTheBufferGoThroughInPieces) {
+    std::mt19937 g(23);
+    PartSnapshot s = randomParticles(g, 4000, 0, 1.0 / std::cbrt(4000.0), false);
+    std::uniform_real_distribution<double> u(-0.01, 0.01);
+    std::vector<Point3> points;
+    for (int i = 0; i < 2600; ++i) points.push_back({0.5 + u(g), 0.5 + u(g), 0.5 + u(g)});
+    const CaseBlocks blocks = CaseBlocks::load("", "", s.info);
+    ParticleFilter filter;
+    filter.setTypes("+all");
+    InterpolationSettings set;
+    const SphKernel kernel(KernelKind::Wendland, s.info.h, false);
+    ScatterInterpolator scatter(kernel, set);
+    scatter.setPoints(points);
+    ASSERT_GT(scatter.bins().near(points[0].data()).size(), size_t(2 * 1024)) << "lists too short for the test";
+    std::vector<PointValues> values;
+    scatter.measure(s, filter, blocks, values);
+    const std::vector<KernelSums> truth = bruteForce(s, points, kernel, filter, blocks, true);
+    for (size_t q = 0; q < points.size(); q += 37) expectSameSums(scatter.sums()[q], truth[q], "point " + std::to_string(q));
+    size_t used = 0;  // particles within the support of some point
+    const double r2 = kernel.support() * kernel.support();
+    for (size_t i = 0; i < s.size(); ++i)
+        for (const Point3& q : points) {
+            const double dx = s.pos[3 * i] - q[0], dy = s.pos[3 * i + 1] - q[1], dz = s.pos[3 * i + 2] - q[2];
+            if (dx * dx + dy * dy + dz * dz < r2) {
+                ++used;
+                break;
+            }
+        }
+    EXPECT_GT(used, 10u);
+    EXPECT_EQ(scatter.particlesUsed(), used);
+}
+
 TEST(ScatterInterpolator, MovingPointsAreBinnedAgain) {
     std::mt19937 g(9);
     PartSnapshot s = randomParticles(g, 8000, 0, 1.0 / std::cbrt(8000.0), false);
