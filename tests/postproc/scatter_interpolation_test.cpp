@@ -207,6 +207,20 @@ TEST(ScatterInterpolator, MatchesTheGatherPathAndGivesTheSameBitsOnAnyThreads) {
     EXPECT_EQ(one.particlesUsed(), two.particlesUsed());
 }
 
+// A Wendland scatter over every particle type, with `points` binned, and what its sums are compared with.
+struct AllTypesScatter {
+    AllTypesScatter(const PartSnapshot& s, const std::vector<Point3>& points)
+        : blocks(CaseBlocks::load("", "", s.info)), kernel(KernelKind::Wendland, s.info.h, false), scatter(kernel, set) {
+        filter.setTypes("+all");
+        scatter.setPoints(points);
+    }
+    CaseBlocks blocks;
+    ParticleFilter filter;
+    InterpolationSettings set;
+    SphKernel kernel;
+    ScatterInterpolator scatter;
+};
+
 // Particles in a Part file's order (a lattice, x fastest) and a few gauges in one corner: most blocks of
 // particles meet no list and are passed over whole; NaN particles sit among them. Every pair still counts.
 TEST(ScatterInterpolator, BlocksFarFromEveryGaugeArePassedOverAndNothingIsLost) {
@@ -229,13 +243,12 @@ TEST(ScatterInterpolator, BlocksFarFromEveryGaugeArePassedOverAndNothingIsLost) 
                 s.rhop.push_back(rho(g));
             }
     const std::vector<Point3> points{{0.1, 0.1, 0.1}, {0.12, 0.3, 0.05}, {0.9, 0.1, 0.1}, {0.5, 0.5, 0.95}};
-    const CaseBlocks blocks = CaseBlocks::load("", "", s.info);
-    ParticleFilter filter;
-    filter.setTypes("+all");
-    InterpolationSettings set;
-    const SphKernel kernel(KernelKind::Wendland, s.info.h, false);
-    ScatterInterpolator scatter(kernel, set);
-    scatter.setPoints(points);
+    AllTypesScatter all(s, points);
+    const CaseBlocks& blocks = all.blocks;
+    const ParticleFilter& filter = all.filter;
+    const InterpolationSettings& set = all.set;
+    const SphKernel& kernel = all.kernel;
+    ScatterInterpolator& scatter = all.scatter;
     std::vector<PointValues> values;
     scatter.measure(s, filter, blocks, values);
     const std::vector<KernelSums> truth = bruteForce(s, points, kernel, filter, blocks, true);
@@ -287,13 +300,11 @@ TEST(ScatterInterpolator, ListsLongerThanTheBufferGoThroughInPieces) {
     std::uniform_real_distribution<double> u(-0.01, 0.01);
     std::vector<Point3> points;
     for (int i = 0; i < 2600; ++i) points.push_back({0.5 + u(g), 0.5 + u(g), 0.5 + u(g)});
-    const CaseBlocks blocks = CaseBlocks::load("", "", s.info);
-    ParticleFilter filter;
-    filter.setTypes("+all");
-    InterpolationSettings set;
-    const SphKernel kernel(KernelKind::Wendland, s.info.h, false);
-    ScatterInterpolator scatter(kernel, set);
-    scatter.setPoints(points);
+    AllTypesScatter all(s, points);
+    const CaseBlocks& blocks = all.blocks;
+    const ParticleFilter& filter = all.filter;
+    const SphKernel& kernel = all.kernel;
+    ScatterInterpolator& scatter = all.scatter;
     ASSERT_GT(scatter.bins().near(points[0].data()).size(), size_t(2 * 1024)) << "lists too short for the test";
     std::vector<PointValues> values;
     scatter.measure(s, filter, blocks, values);
