@@ -42,9 +42,9 @@ if need 250 tests; then
 fi
 # What no earlier call measured comes first: the newest tree at 0.9 M (which also makes ncu's case), at 12.6 M
 # with the best cells, ncu, 0.17 M; then the trees against each other, the forest and the rest.
-set -- ${BEST:-half 1}
-if need 60 0.9M; then bench "$top" "$1x$2" "$1" "$2" 0.0047:0.05; fi
-if need 80 12.6M; then bench "$top" "$1x$2" "$1" "$2" 0.0019:0.015 70; fi
+read -r bestMode bestSplit <<< "${BEST:-half 1}"
+if need 60 0.9M; then bench "$top" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.0047:0.05; fi
+if need 80 12.6M; then bench "$top" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.0019:0.015 70; fi
 if need 140 ncu; then
   timeout 120 ncu --clock-control none --launch-skip 300 --launch-count 22 --section SpeedOfLight \
     --section LaunchStats --section Occupancy --section ComputeWorkloadAnalysis --section MemoryWorkloadAnalysis \
@@ -52,7 +52,7 @@ if need 140 ncu; then
     $C/$top/bin/sphcore -gpu $W/dp0.0047/CaseDambreak $work/ncuout -tmax:0.004 -tout:0.004 > $L/ncu.txt 2>&1
   echo "ncu rc=$?" >> "$OUT/summary.txt"
 fi
-if need 40 0.17M; then bench "$top" "$1x$2" "$1" "$2" 0.0085:0.1; fi
+if need 40 0.17M; then bench "$top" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.0085:0.1; fi
 IFS=, read -r -a SHAPES <<< "${SHAPES:-half 1,half 2,third 1,third 2}"
 if need 120 shapes; then
   for rep in ${REPS:-1}; do
@@ -62,21 +62,20 @@ if need 120 shapes; then
     done
   done
 fi
-set -- ${BEST:-half 1}
 if need 150 forest; then
   SPHCORE=$C/$top/bin/sphcore FOREST=$R/examples/forest_rectilinear/ForestRectilinear_Def.xml FOREST_DPS=0.1 \
     FOREST_TMAX=20 SIZES=" " COAST_BENCH_TIMEOUT=170 bash "$R/bench/gpu_bench.sh" $C/$base/bin $W "gencase:$DEF" 2>&1 |
     grep -v "^case" | sed "s/^/$top forest20 /" | tee -a "$OUT/summary.txt"
   tail -25 $W/forest0.1/out/Run.out > $L/forest20_runout_tail.txt 2>/dev/null
 fi
-if need 50 3.3M; then bench "$base" "$1x$2" "$1" "$2" 0.003:0.03; bench "$top" "$1x$2" "$1" "$2" 0.003:0.03; fi
+if need 50 3.3M; then bench "$base" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.003:0.03; bench "$top" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.003:0.03; fi
 if need 25 phases; then
   for t in "$base" "$top"; do
     COAST_GPU_PHASES=1 $C/$t/bin/sphcore -gpu $W/dp0.0047/CaseDambreak $work/ph_$t -tmax:0.05 -tout:0.05 > $L/phases_$t.log 2>&1
     { echo "phases $t:"; grep -A14 "GPU phases" $L/phases_$t.log; } >> "$OUT/summary.txt"
   done
 fi
-if need 45 12.6M; then bench "$base" "$1x$2" "$1" "$2" 0.0019:0.015 40; fi
+if need 45 12.6M; then bench "$base" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.0019:0.015 40; fi
 wait
 tar czf "$OUT/logs.tar.gz" -C $work logs
 echo "elapsed $(( $(date +%s) - T0 )) s" | tee -a "$OUT/summary.txt"

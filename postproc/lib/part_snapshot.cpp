@@ -30,37 +30,33 @@ void readSnapshot(const std::string& path, PartSnapshot& s) {
     if (s.info.data2d && s.info.data2dPosY >= std::numeric_limits<double>::max() && n > 0) s.info.data2dPosY = s.pos[1];
 }
 
+namespace {
+
+// The reference tools' pressure: the float of b·(pow(x, γ) − 1), x = ρ/ρ0.
+float powPressure(const EquationOfState& e, float rhop) {
+    return static_cast<float>(e.b * (std::pow(static_cast<double>(rhop) / e.rhop0, e.gamma) - 1.0));
+}
+
+}  // namespace
+
 float EquationOfState::pressure(float rhop) const {
-    const double x = static_cast<double>(rhop) / rhop0;
-    // The result must be the float of b·(pow(x, γ) − 1) exactly as computed with std::pow (the reference
-    // tools' values, byte for byte), but pow is most of the cost of a part's conversion. For an integer γ,
-    // x^γ by square-and-multiply (γ ≤ 16, |x| in [1e-15, 1e15]: no underflow or overflow) is within 16
-    // units in the last place (u = 2^-53) of the true power, and pow within 1; so pow's result lies in
-    // [p − d, p + d] with d = 64u·|p|. The float of b·(q − 1) is monotone in q, so when both ends give the
-    // same float, pow's result gives it too; otherwise (rare: |p − 1| so small that the interval straddles
-    // a float) pow decides. Tested against pow on every float density of 900..1100.
-    if (gamma >= 1 && gamma <= 16 && gamma == std::floor(gamma) && std::fabs(x) >= 1e-15 && std::fabs(x) <= 1e15) {
-        const int g = static_cast<int>(gamma);
-        double p = 1, base = x;
-        for (int e = g; e; e >>= 1) {
-            if (e & 1) p *= base;
-            if (e > 1) base *= base;
-        }
-        const double d = std::fabs(p) * 0x1p-47;
-        const double lo = b * ((p - d) - 1.0), hi = b * ((p + d) - 1.0);
-        const float flo = static_cast<float>(lo), fhi = static_cast<float>(hi);
-        if (flo == fhi && std::isfinite(flo)) return flo;
-    }
-    return static_cast<float>(b * (std::pow(x, gamma) - 1.0));
+    float p;
+    pressures(&rhop, 1, &p);
+    return p;
 }
 
 void EquationOfState::pressures(const float* rhop, size_t n, float* out) const {
+    // The result must be powPressure's exactly (the reference tools' values, byte for byte), but pow is most of
+    // the cost of a part's conversion. For an integer γ, x^γ by square-and-multiply (γ ≤ 16, |x| in
+    // [1e-15, 1e15]: no underflow or overflow) is within 16 units in the last place (u = 2^-53) of the true
+    // power, and pow within 1; so pow's result lies in [p − d, p + d] with d = 64u·|p|. The float of b·(q − 1)
+    // is monotone in q, so when both ends give the same float, pow's result gives it too; otherwise (rare:
+    // |p − 1| so small that the interval straddles a float) pow decides. Each step of the power is a vector
+    // loop over a block of densities. Tested against pow on every float density of 900..1100.
     if (!(gamma >= 1 && gamma <= 16 && gamma == std::floor(gamma))) {
-        for (size_t k = 0; k < n; ++k) out[k] = pressure(rhop[k]);
+        for (size_t k = 0; k < n; ++k) out[k] = powPressure(*this, rhop[k]);
         return;
     }
-    // pressure()'s power by squaring, one step at a time over a block (each step a vector loop), then its
-    // interval test; a density whose ends differ, or outside pressure()'s range, is done by pressure() itself.
     constexpr size_t kBlock = 256;
     const int g = static_cast<int>(gamma);
     double x[kBlock], p[kBlock], base[kBlock];
@@ -80,11 +76,11 @@ void EquationOfState::pressures(const float* rhop, size_t n, float* out) const {
             const float flo = static_cast<float>(b * ((p[k] - d) - 1.0)), fhi = static_cast<float>(b * ((p[k] + d) - 1.0));
             o[k] = flo;
             const double ax = std::fabs(x[k]);
-            // Reused: 1 where pressure() decides (the ends differ, or outside its range); & keeps it branch-free.
+            // Reused: 1 where pow decides (the ends differ, or outside the range); & keeps it branch-free.
             base[k] = ((flo == fhi) & (std::fabs(flo) <= FLT_MAX) & (ax >= 1e-15) & (ax <= 1e15)) ? 0.0 : 1.0;
         }
         for (size_t k = 0; k < m; ++k)
-            if (base[k] != 0) o[k] = pressure(r[k]);
+            if (base[k] != 0) o[k] = powPressure(*this, r[k]);
     }
 }
 

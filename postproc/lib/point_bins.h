@@ -38,32 +38,30 @@ public:
         // NaN). Without a branch: a position beyond the grid is clamped into its outer layer of cells, whose
         // lists are empty (the grid has a cell of margin beyond the reach), and max(0, NaN) is 0.
         std::span<const uint32_t> near(const double* p) const {
-            int64_t c[3];
-            for (int k = 0; k < 3; ++k)
-                c[k] = static_cast<int64_t>(std::min(std::max(0.0, (p[k] - origin[k]) * inverseSize), extent[k] - 1));
-            const size_t cell = size_t((c[2] * dims[1] + c[1]) * dims[0] + c[0]);
-            return {list + begin[cell], list + begin[cell + 1]};
+            uint32_t cell;
+            cells(p, 1, &cell);
+            return listOf(cell);
         }
         // The cell near() looks up, for n positions (3 coordinates each) at once: integer-valued doubles
-        // throughout (cells < 2^22), so the loop is one the compiler vectorises. near(p) = list(cell(p)).
+        // throughout (cells < 2^22), so the loop is one the compiler vectorises. near(p) = listOf(cell of p).
         void cells(const double* p, size_t n, uint32_t* out) const {
             const double d0 = double(dims[0]), d1 = double(dims[1]);
             for (size_t j = 0; j < n; ++j) {
                 double c[3];
-                for (int k = 0; k < 3; ++k)
-                    c[k] = double(static_cast<int32_t>(
-                        std::min(std::max(0.0, (p[3 * j + k] - origin[k]) * inverseSize), extent[k] - 1)));
+                for (int k = 0; k < 3; ++k) c[k] = double(static_cast<int32_t>(axisCell(p[3 * j + k], k)));
                 out[j] = static_cast<uint32_t>(static_cast<int32_t>((c[2] * d1 + c[1]) * d0 + c[0]));
             }
         }
         std::span<const uint32_t> listOf(uint32_t cell) const { return {list + begin[cell], list + begin[cell + 1]}; }
+        // A coordinate's cell along axis k, clamped into the grid (max(0, NaN) is 0), before truncation.
+        double axisCell(double x, int k) const { return std::min(std::max(0.0, (x - origin[k]) * inverseSize), extent[k] - 1); }
         // Whether some position in the box lo..hi (3 coordinates each; NaN taken as the grid's first cell, as
         // near() does) has a list: false means every position in it has an empty one.
         bool anyListIn(const double* lo, const double* hi) const {
             size_t a[3], b[3];
             for (int k = 0; k < 3; ++k) {
-                a[k] = size_t(std::min(std::max(0.0, (lo[k] - origin[k]) * inverseSize), extent[k] - 1));
-                b[k] = size_t(std::min(std::max(0.0, (hi[k] - origin[k]) * inverseSize), extent[k] - 1)) + 1;
+                a[k] = size_t(axisCell(lo[k], k));
+                b[k] = size_t(axisCell(hi[k], k)) + 1;
             }
             const size_t sx = size_t(dims[0]) + 1, sxy = sx * (size_t(dims[1]) + 1);
             auto at = [&](size_t x, size_t y, size_t z) { return listed[z * sxy + y * sx + x]; };
