@@ -28,35 +28,63 @@ struct StepArrays {
     CellGrid grid;
 };
 
+// The integration kernels load a particle's state into registers, integrate it there and store it once: through
+// the arrays' references, a store to one field could alias the next field's load (the arrays are not restrict),
+// which chained the loads behind the stores (ncu, H200, 0.9 M: Verlet at 35% of DRAM bandwidth).
+__device__ void finishFluidPosition(const StepArrays& s, Vec3d& pos, Vec3f& vel) {
+    s.grid.wrap(pos);
+    if (s.twoD) { vel.y = 0.f; pos.y = s.posY; }
+}
+
 __global__ void verletKernel(StepArrays s, double dt, bool euler) {
     uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= s.n) return;
+    float rho = s.rho[i], rhoPre = s.rhoPre[i];
+    const float arho = s.arho[i];
     if (i < s.nb) {
-        verletBoundary(s.rho[i], s.rhoPre[i], s.arho[i], dt, euler, s.rho0);
-        return;
+        verletBoundary(rho, rhoPre, arho, dt, euler, s.rho0);
+    } else {
+        Vec3d pos = s.pos[i];
+        Vec3f vel = s.vel[i], velPre = s.velPre[i];
+        verletFluid(pos, vel, velPre, rho, rhoPre, s.ace[i], arho, dt, euler);
+        finishFluidPosition(s, pos, vel);
+        s.pos[i] = pos, s.vel[i] = vel, s.velPre[i] = velPre;
     }
-    verletFluid(s.pos[i], s.vel[i], s.velPre[i], s.rho[i], s.rhoPre[i], s.ace[i], s.arho[i], dt, euler);
-    s.grid.wrap(s.pos[i]);
-    if (s.twoD) { s.vel[i].y = 0.f; s.pos[i].y = s.posY; }
+    s.rho[i] = rho, s.rhoPre[i] = rhoPre;
 }
 
 __global__ void symplecticPredictKernel(StepArrays s, double dt) {
     uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= s.n) return;
-    if (i < s.nb) symplecticPredictBoundary(s.rho[i], s.rhoPre[i], s.arho[i], dt, s.rho0);
-    else symplecticPredictFluid(s.pos[i], s.vel[i], s.rho[i], s.posPre[i], s.velPre[i], s.rhoPre[i], s.ace[i], s.arho[i], dt);
+    float rho = s.rho[i], rhoPre;
+    const float arho = s.arho[i];
+    if (i < s.nb) {
+        symplecticPredictBoundary(rho, rhoPre, arho, dt, s.rho0);
+    } else {
+        Vec3d pos = s.pos[i], posPre;
+        Vec3f vel = s.vel[i], velPre;
+        symplecticPredictFluid(pos, vel, rho, posPre, velPre, rhoPre, s.ace[i], arho, dt);
+        s.pos[i] = pos, s.vel[i] = vel, s.posPre[i] = posPre, s.velPre[i] = velPre;
+    }
+    s.rho[i] = rho, s.rhoPre[i] = rhoPre;
 }
 
 __global__ void symplecticCorrectKernel(StepArrays s, double dt) {
     uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= s.n) return;
+    const float rhoPre = s.rhoPre[i], arho = s.arho[i];
+    float rho = s.rho[i];
     if (i < s.nb) {
-        s.rho[i] = clampBoundaryDensity(symplecticDensity(s.rhoPre[i], s.rho[i], s.arho[i], dt), s.rho0);
+        s.rho[i] = clampBoundaryDensity(symplecticDensity(rhoPre, rho, arho, dt), s.rho0);
         return;
     }
-    symplecticCorrectFluid(s.pos[i], s.vel[i], s.rho[i], s.posPre[i], s.velPre[i], s.rhoPre[i], s.ace[i], s.arho[i], dt);
-    s.grid.wrap(s.pos[i]);
-    if (s.twoD) { s.vel[i].y = 0.f; s.pos[i].y = s.posY; }
+    const Vec3d posPre = s.posPre[i];
+    const Vec3f velPre = s.velPre[i];
+    Vec3d pos;
+    Vec3f vel;
+    symplecticCorrectFluid(pos, vel, rho, posPre, velPre, rhoPre, s.ace[i], arho, dt);
+    finishFluidPosition(s, pos, vel);
+    s.pos[i] = pos, s.vel[i] = vel, s.rho[i] = rho;
 }
 
 __global__ void maxSpeedKernel(const Vec3f* vel, uint32_t from, uint32_t n, float* out) {
