@@ -304,7 +304,7 @@ private:
     // output), otherwise the previous evaluation's, brought into this evaluation's order.
     template <Images kImages> void prepareStress() {
         if (freshStress_)
-            spsStressKernel<decltype(in_.kernel), kImages><<<blocks(n_), kBlock>>>(
+            spsStressKernel<decltype(in_.kernel), kImages><<<blocks(n_, kTraversalBlock), kTraversalBlock>>>(
                 in_.kernel, in_.support2, *sps_, view(), posRho_.p, velPress_.p, tau_.p, shifts_);
         else
             gatherStress<<<blocks(n_), kBlock>>>(tauById_.p, idp_.p, nb_, n_, tau_.p);
@@ -321,7 +321,7 @@ private:
             CK_LAUNCH("markMayTouchWall");
         }
         if (n_ > nb_)
-            interactMirrored<In, kSps><<<blocks(n_ - nb_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, sums,
+            interactMirrored<In, kSps><<<blocks(n_ - nb_, kTraversalBlock), kTraversalBlock>>>(in_, view(), posRho_.p, velPress_.p, sums,
                                                                      stats_.p, turbulence);
         CK_LAUNCH("interactMirrored");
         finishForces<In, kSps><<<blocks(n_), kBlock>>>(in_, n_, nb_, sums, velPress_.p, view().gravity, ace_.p,
@@ -346,7 +346,7 @@ private:
             if constexpr (std::is_same_v<typename In::ViscoType, LaminarViscosity>) {
                 if (sps_) {
                     prepareStress<kImages>();
-                    interact<In, true, kImages><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p,
+                    interact<In, true, kImages><<<blocks(n_, kTraversalBlock), kTraversalBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p,
                                                                         arho_.p, stats_.p,
                                                                         SpsView{*sps_, tau_.p, tauById_.p, idp_.p},
                                                                         shifts_);
@@ -354,7 +354,7 @@ private:
                     return;
                 }
             }
-            interact<In, false, kImages><<<blocks(n_), kBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p,
+            interact<In, false, kImages><<<blocks(n_, kTraversalBlock), kTraversalBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p,
                                                                  stats_.p, SpsView{}, shifts_);
             CK_LAUNCH("interact");
         });

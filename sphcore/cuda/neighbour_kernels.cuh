@@ -38,15 +38,37 @@ struct ImageShifts {
 };
 
 constexpr uint32_t kFullWarp = 0xffffffffu;
-// Measured on an H100 (bench/RESULTS.md): 48 hits of 32-candidate chunks keep the dam-break kernel at 64 registers
-// and 24 KB of shared memory per block, 8 blocks per multiprocessor; 64 or 80 hits cost registers and blocks.
-constexpr int kChunk = 32;         // candidates filtered between two checks of the hit lists
-constexpr int kHitCapacity = 48;   // neighbours a lane holds before the warp evaluates them together
+// Measured (bench/RESULTS.md): 48 hits of 32-candidate chunks; 64 or 80 hits cost registers and blocks, and 32 hits
+// of 16 or 24 of 12, which leave the L1 cache more room, were 1-3% slower (its hit rate barely moved).
+#ifndef COAST_HIT_CHUNK
+#define COAST_HIT_CHUNK 32
+#endif
+#ifndef COAST_HIT_CAPACITY
+#define COAST_HIT_CAPACITY 48
+#endif
+constexpr int kChunk = COAST_HIT_CHUNK;           // candidates filtered between two checks of the hit lists
+constexpr int kHitCapacity = COAST_HIT_CAPACITY;  // neighbours a lane holds before the warp evaluates them together
+static_assert(kChunk < kHitCapacity, "a chunk must fit in the hit list after a check");
+// Threads per block of the traversals (interact, interactMirrored, spsStressKernel), and the warps a
+// multiprocessor is to hold of them (which caps the registers: 28 warps of 32 threads leave 72 each). The warps of a
+// block take unequal times (free surface, walls) and a block's registers and shared memory come back only when its
+// last warp ends: with blocks of 128, 13% of the mirrored pass's warp samples waited at the block's barrier (ncu,
+// H200, 0.9 M dam break). Blocks of one warp were 1.2-2.4% faster per step at 0.9-12.6 M than blocks of 128, 64 or
+// 32 warps of 64 registers slower (bench/RESULTS.md); -D switches rebuild other shapes for such sweeps.
+#ifndef COAST_TRAVERSAL_BLOCK
+#define COAST_TRAVERSAL_BLOCK 32
+#endif
+#ifndef COAST_TRAVERSAL_WARPS
+#define COAST_TRAVERSAL_WARPS 28
+#endif
+constexpr int kTraversalBlock = COAST_TRAVERSAL_BLOCK;
+// With laminar+SPS the pass needs more registers than 72 (72 spilled 28-172 bytes): those kernels are left free.
+template <bool kSps> constexpr int kTraversalMinBlocks = kSps ? 1 : COAST_TRAVERSAL_WARPS * 32 / kTraversalBlock;
 constexpr int kImageBits = 27;     // a hit is its neighbour's index, with the image in the bits above
 constexpr uint32_t kIndexMask = (1u << kImageBits) - 1;
-using HitBuffer = uint32_t[kHitCapacity][kBlock];
+using HitBuffer = uint32_t[kHitCapacity][kTraversalBlock];
 
-// One lane's column of the hit buffer, hit k at k * kBlock words from the lane's first. The column's shared
+// One lane's column of the hit buffer, hit k at k * kTraversalBlock words from the lane's first. The column's shared
 // address is formed once and held in a register: written as hits[k][t], ptxas rebuilt it from the CTA's
 // cluster rank (S2R SR_CgaCtaId and three more instructions) at every candidate of the filter loop, and a plain
 // pointer to the column was rebuilt just the same (measured: no faster).
@@ -56,11 +78,11 @@ struct HitColumn {
         asm volatile("" : "+r"(base));  // opaque to ptxas, so it is kept rather than rebuilt
     }
     __device__ void put(int k, uint32_t v) const {
-        asm volatile("st.shared.u32 [%0], %1;" ::"r"(base + uint32_t(k) * (kBlock * 4)), "r"(v));
+        asm volatile("st.shared.u32 [%0], %1;" ::"r"(base + uint32_t(k) * (kTraversalBlock * 4)), "r"(v));
     }
     __device__ uint32_t get(int k) const {
         uint32_t v;
-        asm volatile("ld.shared.u32 %0, [%1];" : "=r"(v) : "r"(base + uint32_t(k) * (kBlock * 4)));
+        asm volatile("ld.shared.u32 %0, [%1];" : "=r"(v) : "r"(base + uint32_t(k) * (kTraversalBlock * 4)));
         return v;
     }
 };
@@ -180,7 +202,7 @@ struct SpsView {
 // One thread per particle gathers from its neighbours; with kSps the SPS stress divergence and strain rate
 // come from the same traversal. Every lane runs the traversal (see forEachNeighbour), so none returns early.
 template <class In, bool kSps, Images kImages>
-__global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const float4* __restrict__ posRho,
+__global__ void __launch_bounds__(kTraversalBlock, kTraversalMinBlocks<kSps>) interact(In in, DeviceView v, const float4* __restrict__ posRho,
                                                    const float4* __restrict__ velPress, Vec3f* ace, float* arho,
                                                    float* stats, SpsView turbulence, ImageShifts shifts) {
     __shared__ HitBuffer hits;
@@ -228,11 +250,9 @@ __global__ void __launch_bounds__(kBlock) interact(In in, DeviceView v, const fl
         arho[a] = aFluid ? in.densityRate(sum) : sum.arho;
         myVisc = sum.viscdt;
     }
-    float bAce = blockMax(myAce);
-    __syncthreads();
-    float bVisc = blockMax(myVisc);
-    __syncthreads();
-    float bVel = blockMax(myVel);
+    const float bAce = blockMax<kTraversalBlock>(myAce);
+    const float bVisc = blockMax<kTraversalBlock>(myVisc);
+    const float bVel = blockMax<kTraversalBlock>(myVel);
     if (threadIdx.x == 0) {
         atomicMaxPositive(&stats[0], bAce);
         atomicMaxPositive(&stats[1], bVisc);
@@ -305,7 +325,7 @@ __global__ void markMayTouchWall(DeviceView v, uint8_t* flag, float4* posRho) {
 // divergence and the strain rate are mirrored the same way. For domains without periodic sides; the gather pass
 // (interact) covers those.
 template <class In, bool kSps>
-__global__ void __launch_bounds__(kBlock) interactMirrored(In in, DeviceView v, const float4* __restrict__ posRho,
+__global__ void __launch_bounds__(kTraversalBlock, kTraversalMinBlocks<kSps>) interactMirrored(In in, DeviceView v, const float4* __restrict__ posRho,
                                                            const float4* __restrict__ velPress, MirrorSums out,
                                                            float* stats, SpsView turbulence) {
     __shared__ HitBuffer hits;
@@ -359,13 +379,14 @@ __global__ void __launch_bounds__(kBlock) interactMirrored(In in, DeviceView v, 
             out.nearBoundary[a] = uint8_t(sum.nearBoundary);
         }
     }
-    const float bVisc = blockMax(active ? sum.viscdt : 0.f);
+    const float bVisc = blockMax<kTraversalBlock>(active ? sum.viscdt : 0.f);
     if (threadIdx.x == 0) atomicMaxPositive(&stats[1], bVisc);
 }
 
 // The mirrored pass's sums made into the step's dv/dt (with gravity) and drho/dt, with kSps each fluid particle's
 // next stress (kept by particle id), the time step's maxima of |dv/dt| and |v|^2 over the fluid, and the sums
-// cleared for the next evaluation.
+// cleared for the next evaluation. Every load is issued before any is used: the kernel is bound by memory latency
+// (ncu, H200, 0.9 M: 61 us at 5% issue and 12% DRAM when the diffusion and flag loads waited on a branch).
 template <class In, bool kSps>
 __global__ void __launch_bounds__(kBlock) finishForces(In in, uint32_t n, uint32_t nb, MirrorSums sums,
                                                        const float4* __restrict__ velPress, Vec3f gravity, Vec3f* ace,
@@ -373,41 +394,52 @@ __global__ void __launch_bounds__(kBlock) finishForces(In in, uint32_t n, uint32
     const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
     float myAce = 0.f, myVel = 0.f;
     if (i < n) {
+        const bool fluid = i >= nb;
+        // Entries that no pair wrote are zero; the flags are valid for fluid particles only.
         const float4 t = sums.aceRho[i];
+        const float4 v4 = velPress[i];
+        float diffusion = 0.f;
+        bool touch = false, near = false;
+        if constexpr (kDiffusionApart<In>) {
+            diffusion = sums.diffusion[i];
+            touch = sums.mayTouchWall[i] != 0;
+            near = sums.nearBoundary[i] != 0;
+        }
+        float4 d{};
+        float2 o{};
+        if constexpr (kSps) d = sums.strainDiagXy[i], o = sums.strainXzYz[i];
         sums.aceRho[i] = make_float4(0.f, 0.f, 0.f, 0.f);
         InteractionSums s;
         s.ace = Vec3f{t.x, t.y, t.z};
         s.arho = t.w;  // with the diffusion share, which is also apart where a wall may be near
         if constexpr (kDiffusionApart<In>) {
-            if (i >= nb && sums.mayTouchWall[i]) {
-                s.diffusion = sums.diffusion[i];
-                s.arho -= s.diffusion;
+            if (fluid && touch) {
+                s.diffusion = diffusion;
+                s.arho -= diffusion;
                 sums.diffusion[i] = 0.f;
             }
         }
-        StrainRate g;
         if constexpr (kSps) {
-            const float4 d = sums.strainDiagXy[i];
-            const float2 o = sums.strainXzYz[i];
             sums.strainDiagXy[i] = make_float4(0.f, 0.f, 0.f, 0.f);
             sums.strainXzYz[i] = make_float2(0.f, 0.f);
-            g.xx = d.x, g.yy = d.y, g.zz = d.z, g.xy = d.w, g.xz = o.x, g.yz = o.y;
         }
-        if (i >= nb) {
-            if constexpr (kDiffusionApart<In>) s.nearBoundary = sums.nearBoundary[i];
-            const float4 v4 = velPress[i];
+        if (fluid) {
+            if constexpr (kDiffusionApart<In>) s.nearBoundary = near;
             myAce = sqrtf(norm2(s.ace));
             myVel = v4.x * v4.x + v4.y * v4.y + v4.z * v4.z;
             ace[i] = s.ace + gravity;
             arho[i] = in.densityRate(s);
-            if constexpr (kSps) turbulence.tauById[turbulence.idp[i]] = turbulence.sps.stress(g);
+            if constexpr (kSps) {
+                StrainRate g;
+                g.xx = d.x, g.yy = d.y, g.zz = d.z, g.xy = d.w, g.xz = o.x, g.yz = o.y;
+                turbulence.tauById[turbulence.idp[i]] = turbulence.sps.stress(g);
+            }
         } else {
             ace[i] = Vec3f{0.f, 0.f, 0.f};
             arho[i] = s.arho;
         }
     }
     const float bAce = blockMax(myAce);
-    __syncthreads();
     const float bVel = blockMax(myVel);
     if (threadIdx.x == 0) {
         atomicMaxPositive(&stats[0], bAce);
@@ -418,7 +450,7 @@ __global__ void __launch_bounds__(kBlock) finishForces(In in, uint32_t n, uint32
 // Each fluid particle's SPS stress from the velocities now: the extra traversal run at the start and after
 // each output (see ForceEvaluator::refreshTurbulence).
 template <class Kernel, Images kImages>
-__global__ void __launch_bounds__(kBlock) spsStressKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v,
+__global__ void __launch_bounds__(kTraversalBlock, kTraversalMinBlocks<true>) spsStressKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v,
                                                           const float4* __restrict__ posRho,
                                                           const float4* __restrict__ velPress, SymTensor* tau,
                                                           ImageShifts shifts) {
