@@ -1,23 +1,25 @@
 #!/usr/bin/env bash
 # Packs a build's GPU binaries for the device machine, which starts bare and has neither our libraries nor a
 # compiler cache: .devrun/NAME.tar.xz holds NAME/bin (sphcore, sphcore_gpu_tests; with -tools also gencase,
-# partstats, dambreak_box) and, with -tools, NAME/lib (the shared libraries they need beyond the C/C++ runtime).
+# partstats, dambreak_box) and, with -tools, NAME/lib (the shared libraries they need beyond the C/C++ runtime);
+# with -solver only NAME/bin/sphcore, for a tree that is timed but not tested (a call carries 64 MiB at most).
 # bench/gpu_call.sh unpacks and runs them. .devrun is ignored (.gitignore): name its files in the call's `carry`.
-#   [COAST_DEVRUN=dir] bench/gpu_stage.sh NAME [BUILD_DIR] [-tools]
+#   [COAST_DEVRUN=dir] bench/gpu_stage.sh NAME [BUILD_DIR] [-tools|-solver]
 set -euo pipefail
-[[ $# -ge 1 ]] || { echo "usage: $0 NAME [BUILD_DIR] [-tools]" >&2; exit 2; }
+[[ $# -ge 1 ]] || { echo "usage: $0 NAME [BUILD_DIR] [-tools|-solver]" >&2; exit 2; }
 root=$(cd "$(dirname "$0")/.." && pwd)
 name=$1 build=${2:-$root/build} tools=${3:-}
 devrun=${COAST_DEVRUN:-$root/.devrun}
 [[ $name =~ ^[A-Za-z0-9_-]+$ ]] || { echo "$0: NAME: letters, digits, '_' and '-' only, not '$name'" >&2; exit 2; }
-[[ -z $tools || $tools == -tools ]] || { echo "$0: expected -tools or nothing, not '$tools'" >&2; exit 2; }
+[[ -z $tools || $tools == -tools || $tools == -solver ]] || { echo "$0: expected -tools, -solver or nothing, not '$tools'" >&2; exit 2; }
 for b in sphcore/sphcore tests/sphcore/sphcore_gpu_tests; do
   [[ -x $build/$b ]] || { echo "$0: $build/$b not built (a CUDA build with the tests)" >&2; exit 1; }
 done
 stage=$(mktemp -d)
 trap 'rm -rf "$stage"' EXIT
 mkdir -p "$stage/$name/bin" "$devrun"
-cp "$build/sphcore/sphcore" "$build/tests/sphcore/sphcore_gpu_tests" "$stage/$name/bin/"
+cp "$build/sphcore/sphcore" "$stage/$name/bin/"
+[[ $tools == -solver ]] || cp "$build/tests/sphcore/sphcore_gpu_tests" "$stage/$name/bin/"
 if [[ $tools == -tools ]]; then
   bins=("$build/gencase/gencase" "$build/tools/partstats" "$build/bench/dambreak_box")
   cp "${bins[@]}" "$stage/$name/bin/"
