@@ -5,7 +5,7 @@
 # packs each tree; the first packed with -tools). Each section is skipped, and says so, when the time left under
 # BUDGET seconds is too short for it, so a call never outlives its limit; results land in $OUT.
 #   TREES="old new" [BUDGET=570] [BEST="half 1"] [TESTS_S=170] [SHAPES="half 1,third 2"] [SWEEP="dp:tmax ..." [SWEEP_REPS=1]] [TEST_TREE=top] \
-#     [NCU_SRC=1] [NCU_LIGHT="tree ..."] [NO_NCU=1] [NO_FOREST=1] [FOREST_TREES="tree ..."] [DEF=.devrun/def/CaseDambreak_Def.xml] \
+#     [NCU_SRC=1] [NCU_LIGHT="tree ..."] [NO_NCU=1] [NCU_S=120] [NO_FOREST=1] [FOREST_TREES="tree ..."] [DEF=.devrun/def/CaseDambreak_Def.xml] \
 #     [COAST_DEVRUN=.devrun] [COAST_CALL_WORK=/tmp/coast_call] bash bench/gpu_call.sh
 # The last tree of TREES is the one tested, profiled and run at the large sizes; the first is the baseline.
 # Call it as: run(command="TREES='old new' bash bench/gpu_call.sh", carry=[".devrun/old.tar.xz", ".devrun/new.tar.xz",
@@ -62,8 +62,9 @@ for t in ${NCU_LIGHT:-}; do
   grep -E "Duration|L1/TEX Hit|L2 Cache Throughput|Shared Memory Configuration|Registers Per|Achieved Occupancy" \
     $L/ncu_light_$t.txt | sed "s/^/ncu $t /" >> "$OUT/summary.txt"
 done
-if [ -z "${NO_NCU:-}" ] && need 140 ncu; then
-  timeout 120 ncu --clock-control none --launch-skip 300 --launch-count 22 --section SpeedOfLight \
+NCU_S=${NCU_S:-120}
+if [ -z "${NO_NCU:-}" ] && need $((NCU_S + 20)) ncu; then
+  timeout "$NCU_S" ncu --clock-control none --launch-skip 300 --launch-count 22 --section SpeedOfLight \
     --section LaunchStats --section Occupancy --section ComputeWorkloadAnalysis --section MemoryWorkloadAnalysis \
     --section WarpStateStats --section InstructionStats --section SchedulerStats --section MemoryWorkloadAnalysis_Tables \
     $C/$top/bin/sphcore -gpu $W/dp0.0047/CaseDambreak $work/ncuout -tmax:0.004 -tout:0.004 > $L/ncu.txt 2>&1
