@@ -304,7 +304,7 @@ private:
     // output), otherwise the previous evaluation's, brought into this evaluation's order.
     template <Images kImages> void prepareStress() {
         if (freshStress_)
-            spsStressKernel<decltype(in_.kernel), kImages><<<blocks(n_, kTraversalBlock), kTraversalBlock>>>(
+            spsStressKernel<decltype(in_.kernel), kImages><<<traversalBlocks(n_), kTraversalBlock>>>(
                 in_.kernel, in_.support2, *sps_, view(), posRho_.p, velPress_.p, tau_.p, shifts_);
         else
             gatherStress<<<blocks(n_), kBlock>>>(tauById_.p, idp_.p, nb_, n_, tau_.p);
@@ -321,8 +321,9 @@ private:
             CK_LAUNCH("markMayTouchWall");
         }
         if (n_ > nb_)
-            interactMirrored<In, kSps><<<blocks(n_ - nb_, kTraversalBlock), kTraversalBlock>>>(in_, view(), posRho_.p, velPress_.p, sums,
-                                                                     stats_.p, turbulence);
+            interactMirrored<In, kSps><<<traversalBlocks(n_ - nb_), kTraversalBlock>>>(in_, view(), posRho_.p,
+                                                                                      velPress_.p, sums, stats_.p,
+                                                                                      turbulence);
         CK_LAUNCH("interactMirrored");
         finishForces<In, kSps><<<blocks(n_), kBlock>>>(in_, n_, nb_, sums, velPress_.p, view().gravity, ace_.p,
                                                        arho_.p, stats_.p, turbulence);
@@ -346,16 +347,15 @@ private:
             if constexpr (std::is_same_v<typename In::ViscoType, LaminarViscosity>) {
                 if (sps_) {
                     prepareStress<kImages>();
-                    interact<In, true, kImages><<<blocks(n_, kTraversalBlock), kTraversalBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p,
-                                                                        arho_.p, stats_.p,
-                                                                        SpsView{*sps_, tau_.p, tauById_.p, idp_.p},
-                                                                        shifts_);
+                    interact<In, true, kImages><<<traversalBlocks(n_), kTraversalBlock>>>(
+                        in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p, stats_.p,
+                        SpsView{*sps_, tau_.p, tauById_.p, idp_.p}, shifts_);
                     CK_LAUNCH("interact");
                     return;
                 }
             }
-            interact<In, false, kImages><<<blocks(n_, kTraversalBlock), kTraversalBlock>>>(in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p,
-                                                                 stats_.p, SpsView{}, shifts_);
+            interact<In, false, kImages><<<traversalBlocks(n_), kTraversalBlock>>>(
+                in_, view(), posRho_.p, velPress_.p, ace_.p, arho_.p, stats_.p, SpsView{}, shifts_);
             CK_LAUNCH("interact");
         });
     }

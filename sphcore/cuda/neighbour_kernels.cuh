@@ -53,8 +53,8 @@ static_assert(kChunk < kHitCapacity, "a chunk must fit in the hit list after a c
 // multiprocessor is to hold of them (which caps the registers: 28 warps of 32 threads leave 72 each). The warps of a
 // block take unequal times (free surface, walls) and a block's registers and shared memory come back only when its
 // last warp ends: with blocks of 128, 13% of the mirrored pass's warp samples waited at the block's barrier (ncu,
-// H200, 0.9 M dam break). Blocks of one warp were 1.2-2.4% faster per step at 0.9-12.6 M than blocks of 128, 64 or
-// 32 warps of 64 registers slower (bench/RESULTS.md); -D switches rebuild other shapes for such sweeps.
+// H200, 0.9 M dam break). Blocks of one warp made the step 1.2-2.4% faster at 0.9-12.6 M; 32 warps of 64
+// registers were 5-8% slower in every block shape (bench/RESULTS.md). The -D switches rebuild other shapes.
 #ifndef COAST_TRAVERSAL_BLOCK
 #define COAST_TRAVERSAL_BLOCK 32
 #endif
@@ -62,6 +62,7 @@ static_assert(kChunk < kHitCapacity, "a chunk must fit in the hit list after a c
 #define COAST_TRAVERSAL_WARPS 28
 #endif
 constexpr int kTraversalBlock = COAST_TRAVERSAL_BLOCK;
+inline int traversalBlocks(size_t n) { return blocks(n, kTraversalBlock); }
 // With laminar+SPS the pass needs more registers than 72 (72 spilled 28-172 bytes): those kernels are left free.
 template <bool kSps> constexpr int kTraversalMinBlocks = kSps ? 1 : COAST_TRAVERSAL_WARPS * 32 / kTraversalBlock;
 constexpr int kImageBits = 27;     // a hit is its neighbour's index, with the image in the bits above
@@ -202,9 +203,9 @@ struct SpsView {
 // One thread per particle gathers from its neighbours; with kSps the SPS stress divergence and strain rate
 // come from the same traversal. Every lane runs the traversal (see forEachNeighbour), so none returns early.
 template <class In, bool kSps, Images kImages>
-__global__ void __launch_bounds__(kTraversalBlock, kTraversalMinBlocks<kSps>) interact(In in, DeviceView v, const float4* __restrict__ posRho,
-                                                   const float4* __restrict__ velPress, Vec3f* ace, float* arho,
-                                                   float* stats, SpsView turbulence, ImageShifts shifts) {
+__global__ void __launch_bounds__(kTraversalBlock, kTraversalMinBlocks<kSps>)
+    interact(In in, DeviceView v, const float4* __restrict__ posRho, const float4* __restrict__ velPress, Vec3f* ace,
+             float* arho, float* stats, SpsView turbulence, ImageShifts shifts) {
     __shared__ HitBuffer hits;
     const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
     const bool active = i < v.n;
@@ -325,9 +326,9 @@ __global__ void markMayTouchWall(DeviceView v, uint8_t* flag, float4* posRho) {
 // divergence and the strain rate are mirrored the same way. For domains without periodic sides; the gather pass
 // (interact) covers those.
 template <class In, bool kSps>
-__global__ void __launch_bounds__(kTraversalBlock, kTraversalMinBlocks<kSps>) interactMirrored(In in, DeviceView v, const float4* __restrict__ posRho,
-                                                           const float4* __restrict__ velPress, MirrorSums out,
-                                                           float* stats, SpsView turbulence) {
+__global__ void __launch_bounds__(kTraversalBlock, kTraversalMinBlocks<kSps>)
+    interactMirrored(In in, DeviceView v, const float4* __restrict__ posRho, const float4* __restrict__ velPress,
+                     MirrorSums out, float* stats, SpsView turbulence) {
     __shared__ HitBuffer hits;
     const uint32_t nc = uint32_t(v.grid.cellCount());
     const uint32_t i = v.nb + blockIdx.x * blockDim.x + threadIdx.x;
@@ -385,8 +386,8 @@ __global__ void __launch_bounds__(kTraversalBlock, kTraversalMinBlocks<kSps>) in
 
 // The mirrored pass's sums made into the step's dv/dt (with gravity) and drho/dt, with kSps each fluid particle's
 // next stress (kept by particle id), the time step's maxima of |dv/dt| and |v|^2 over the fluid, and the sums
-// cleared for the next evaluation. Every load is issued before any is used: the kernel is bound by memory latency
-// (ncu, H200, 0.9 M: 61 us at 5% issue and 12% DRAM when the diffusion and flag loads waited on a branch).
+// cleared for the next evaluation. Every load is issued before any store: the kernel is bound by memory latency, and
+// its loads had waited on a branch and behind the clearing store (ncu, H200, 0.9 M: 61 -> 46 us per step).
 template <class In, bool kSps>
 __global__ void __launch_bounds__(kBlock) finishForces(In in, uint32_t n, uint32_t nb, MirrorSums sums,
                                                        const float4* __restrict__ velPress, Vec3f gravity, Vec3f* ace,
@@ -450,10 +451,9 @@ __global__ void __launch_bounds__(kBlock) finishForces(In in, uint32_t n, uint32
 // Each fluid particle's SPS stress from the velocities now: the extra traversal run at the start and after
 // each output (see ForceEvaluator::refreshTurbulence).
 template <class Kernel, Images kImages>
-__global__ void __launch_bounds__(kTraversalBlock, kTraversalMinBlocks<true>) spsStressKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v,
-                                                          const float4* __restrict__ posRho,
-                                                          const float4* __restrict__ velPress, SymTensor* tau,
-                                                          ImageShifts shifts) {
+__global__ void __launch_bounds__(kTraversalBlock, kTraversalMinBlocks<true>)
+    spsStressKernel(Kernel k, float support2, SpsTurbulence sps, DeviceView v, const float4* __restrict__ posRho,
+                    const float4* __restrict__ velPress, SymTensor* tau, ImageShifts shifts) {
     __shared__ HitBuffer hits;
     const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
     const bool active = i < v.n;
