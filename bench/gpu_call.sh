@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # One device call that measures what a session changed: the GPU tests of the newest tree, its 0.9 M and 12.6 M dam
 # breaks, ncu per kernel, 0.17 M, the trees against each other per cell shape at 0.9 M, the forest's 20 s, 3.3 M,
-# the phases of a step and the SASS. Run on the device machine from the repository root, with .devrun carried (bench/gpu_stage.sh
-# packs each tree; the first packed with -tools). Each section is skipped, and says so, when the time left under
-# BUDGET seconds is too short for it, so a call never outlives its limit; results land in $OUT.
-#   TREES="old new" [BUDGET=570] [BEST="half 1"] [TESTS_S=170] [SHAPES="half 1,third 2"] [SWEEP="dp:tmax ..." [SWEEP_REPS=1]] [TEST_TREE=top] \
-#     [NCU_SRC=1] [NCU_LIGHT="tree ..."] [NO_NCU=1] [NCU_S=120] [NO_FOREST=1] [FOREST_TREES="tree ..."] [DEF=.devrun/def/CaseDambreak_Def.xml] \
+# the phases of a step and the SASS. Run on the device machine from the repository root, with .devrun carried
+# (bench/gpu_stage.sh packs each tree; the first packed with -tools). Each section is skipped, and says so, when the
+# time left under BUDGET seconds is too short for it, so a call never outlives its limit; results land in $OUT.
+#   TREES="old new" [BUDGET=570] [BEST="half 1"] [TESTS_S=170] [TEST_TREE=last] [SHAPES="half 1,third 2"]
+#     [SWEEP="dp:tmax ..." [SWEEP_REPS=1]] [NCU_LIGHT="tree ..."] [NO_NCU=1] [NCU_S=120] [NCU_SRC=1]
+#     [NO_FOREST=1] [FOREST_TREES="tree ..."] [DEF=.devrun/def/CaseDambreak_Def.xml]
 #     [COAST_DEVRUN=.devrun] [COAST_CALL_WORK=/tmp/coast_call] bash bench/gpu_call.sh
 # The last tree of TREES is the one tested, profiled and run at the large sizes; the first is the baseline.
+# SWEEP times every tree at each size instead of the fixed sizes; NCU_LIGHT profiles one launch of the mirrored
+# pass per tree named; NCU_SRC adds its per-instruction counters; FOREST_TREES runs the forest's 20 s for each.
 # Call it as: run(command="TREES='old new' bash bench/gpu_call.sh", carry=[".devrun/old.tar.xz", ".devrun/new.tar.xz",
 # ".devrun/def"]), with the trees packed by bench/gpu_stage.sh (which also copies the dam break's definition).
 set -u
