@@ -12,7 +12,9 @@ name=$1 build=${2:-$root/build} tools=${3:-}
 devrun=${COAST_DEVRUN:-$root/.devrun}
 [[ $name =~ ^[A-Za-z0-9_-]+$ ]] || { echo "$0: NAME: letters, digits, '_' and '-' only, not '$name'" >&2; exit 2; }
 [[ -z $tools || $tools == -tools || $tools == -solver ]] || { echo "$0: expected -tools, -solver or nothing, not '$tools'" >&2; exit 2; }
-for b in sphcore/sphcore tests/sphcore/sphcore_gpu_tests; do
+needed=(sphcore/sphcore)
+[[ $tools == -solver ]] || needed+=(tests/sphcore/sphcore_gpu_tests)
+for b in "${needed[@]}"; do
   [[ -x $build/$b ]] || { echo "$0: $build/$b not built (a CUDA build with the tests)" >&2; exit 1; }
 done
 stage=$(mktemp -d)

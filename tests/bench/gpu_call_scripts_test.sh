@@ -17,6 +17,10 @@ for f in base/bin/sphcore base/bin/sphcore_gpu_tests base/bin/gencase base/bin/p
 done
 grep -q "libc.so" <<< "$list" && fail "base.tar.xz carries the C runtime"
 tar tJf "$COAST_DEVRUN/new.tar.xz" | grep -q "^new/lib/" && fail "new.tar.xz has libraries without -tools"
+"$src/bench/gpu_stage.sh" solo "$build" -solver > "$tmp/stage3.log" 2>&1 || fail "stage -solver: $(cat "$tmp/stage3.log")"
+[ "$(tar tJf "$COAST_DEVRUN/solo.tar.xz" | grep -v '/$')" = "solo/bin/sphcore" ] || fail "-solver packed more than sphcore"
+out=$("$src/bench/gpu_stage.sh" y "$build" -all 2>&1) && fail "an unknown option was taken"
+grep -q "expected -tools, -solver" <<< "$out" || fail "unknown option: $out"
 out=$("$src/bench/gpu_stage.sh" 'bad name' "$build" 2>&1) && fail "a bad NAME was taken"
 grep -q "letters, digits" <<< "$out" || fail "bad NAME: $out"
 out=$("$src/bench/gpu_stage.sh" x "$tmp/nobuild" 2>&1) && fail "a missing build was taken"
