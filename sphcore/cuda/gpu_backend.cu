@@ -271,7 +271,7 @@ private:
     }
     StepArrays stepArrays() {
         return {n_, nb_, pos_.p, posPre_.p, vel_.p, velPre_.p, rho_.p, rhoPre_.p, ace_.p, arho_.p, float(c_.rho0),
-                c_.twoD, c_.data2dPosY, grid_};
+                c_.data2dPosY, grid_};
     }
 
     // Calls use(copies) with the periodic search the grid needs, as a compile-time constant.

@@ -23,18 +23,13 @@ struct StepArrays {
     const Vec3f* ace;
     const float* arho;
     float rho0;
-    bool twoD;
-    double posY;
+    double posY;  // the plane of 2-D data
     CellGrid grid;
 };
 
 // The integration kernels load a particle's state into registers, integrate it there and store it once: through
 // the arrays' references, a store to one field could alias the next field's load (the arrays are not restrict),
 // which chained the loads behind the stores (ncu, H200, 0.9 M: Verlet at 35% of DRAM bandwidth).
-__device__ void finishFluidPosition(const StepArrays& s, Vec3d& pos, Vec3f& vel) {
-    s.grid.wrap(pos);
-    if (s.twoD) { vel.y = 0.f; pos.y = s.posY; }
-}
 
 __global__ void verletKernel(StepArrays s, double dt, bool euler) {
     uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -47,7 +42,7 @@ __global__ void verletKernel(StepArrays s, double dt, bool euler) {
         Vec3d pos = s.pos[i];
         Vec3f vel = s.vel[i], velPre = s.velPre[i];
         verletFluid(pos, vel, velPre, rho, rhoPre, s.ace[i], arho, dt, euler);
-        finishFluidPosition(s, pos, vel);
+        s.grid.settleFluid(pos, vel, s.posY);
         s.pos[i] = pos, s.vel[i] = vel, s.velPre[i] = velPre;
     }
     s.rho[i] = rho, s.rhoPre[i] = rhoPre;
@@ -83,7 +78,7 @@ __global__ void symplecticCorrectKernel(StepArrays s, double dt) {
     Vec3d pos;
     Vec3f vel;
     symplecticCorrectFluid(pos, vel, rho, posPre, velPre, rhoPre, s.ace[i], arho, dt);
-    finishFluidPosition(s, pos, vel);
+    s.grid.settleFluid(pos, vel, s.posY);
     s.pos[i] = pos, s.vel[i] = vel, s.rho[i] = rho;
 }
 

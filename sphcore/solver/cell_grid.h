@@ -42,6 +42,12 @@ struct CellGrid {
             if (perZ) { if (p.z < min.z) p = p + tz; else if (p.z >= min.z + period.z) p = p - tz; }
         }
     }
+    // A fluid particle after its step: back in through the periodic sides, and in 2-D on the plane y = planeY
+    // with no velocity across it. Both backends call it.
+    COAST_HD void settleFluid(Vec3d& p, Vec3f& v, double planeY) const {
+        wrap(p);
+        if (twoD) { v.y = 0.f; p.y = planeY; }
+    }
 };
 
 struct PeriodicAxes {

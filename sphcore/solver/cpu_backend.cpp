@@ -43,8 +43,7 @@ void CpuBackend::verlet(double dt, bool euler) {
             continue;
         }
         verletFluid(s_.pos[i], s_.vel[i], s_.velPre[i], s_.rho[i], s_.rhoPre[i], f_.ace[i], f_.arho[i], dt, euler);
-        cells_.grid().wrap(s_.pos[i]);
-        if (c_.twoD) { s_.vel[i].y = 0; s_.pos[i].y = c_.data2dPosY; }
+        cells_.grid().settleFluid(s_.pos[i], s_.vel[i], c_.data2dPosY);
     }
 }
 
@@ -68,8 +67,7 @@ void CpuBackend::symplectic(double dt) {
         }
         symplecticCorrectFluid(s_.pos[i], s_.vel[i], s_.rho[i], s_.posPre[i], s_.velPre[i], s_.rhoPre[i], f_.ace[i],
                                f_.arho[i], dt);
-        cells_.grid().wrap(s_.pos[i]);
-        if (c_.twoD) { s_.vel[i].y = 0; s_.pos[i].y = c_.data2dPosY; }
+        cells_.grid().settleFluid(s_.pos[i], s_.vel[i], c_.data2dPosY);
     }
 }
 
