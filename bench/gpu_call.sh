@@ -48,14 +48,16 @@ fi
 # What no earlier call measured comes first: the newest tree at 0.9 M (which also makes ncu's case), at 12.6 M
 # with the best cells, ncu, 0.17 M; then the trees against each other, the forest and the rest.
 read -r bestMode bestSplit <<< "${BEST:-half 1}"
+best() { bench "$1" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" "$2" ${3:-}; }  # best TREE dp:tmax [TIMEOUT]
+fixed() { [ -z "${SWEEP:-}" ]; }  # the fixed sizes run only without a sweep
 # SWEEP="dp:tmax ...": every tree at each size in turn (SWEEP_REPS rounds), before anything else is measured.
 for rep in $(seq "${SWEEP_REPS:-1}"); do
   for spec in ${SWEEP:-}; do
-    for t in "${trees[@]}"; do need 30 "sweep $t $spec" && bench "$t" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" "$spec"; done
+    for t in "${trees[@]}"; do need 30 "sweep $t $spec" && best "$t" "$spec"; done
   done
 done
-if [ -z "${SWEEP:-}" ] && need 60 0.9M; then bench "$top" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.0047:0.05; fi
-if [ -z "${SWEEP:-}" ] && need 80 12.6M; then bench "$top" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.0019:0.015 70; fi
+if fixed && need 60 0.9M; then best "$top" 0.0047:0.05; fi
+if fixed && need 80 12.6M; then best "$top" 0.0019:0.015 70; fi
 # NCU_LIGHT="tree ...": one launch of the mirrored pass per tree, its speed of light, launch shape and caches.
 for t in ${NCU_LIGHT:-}; do
   need 30 "ncu-light $t" || break
@@ -82,9 +84,9 @@ if [ -n "${NCU_SRC:-}" ] && need 70 ncu-source; then
   ncu -i $work/src.ncu-rep --page source --csv --print-source sass 2> $L/ncu_src_page.err | gzip > "$OUT/ncu_source_$top.csv.gz"
   ncu -i $work/src.ncu-rep --page details > $L/ncu_src_details.txt 2>&1
 fi
-if [ -z "${SWEEP:-}" ] && need 40 0.17M; then bench "$top" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.0085:0.1; fi
+if fixed && need 40 0.17M; then best "$top" 0.0085:0.1; fi
 IFS=, read -r -a SHAPES <<< "${SHAPES:-half 1,half 2,third 1,third 2}"
-if [ -z "${SWEEP:-}" ] && need 120 shapes; then
+if fixed && need 120 shapes; then
   for rep in ${REPS:-1}; do
     for s in "${SHAPES[@]}"; do
       set -- $s
@@ -99,14 +101,14 @@ for ft in ${FOREST_TREES:-$top}; do
     grep -v "^case" | sed "s/^/$ft forest20 /" | tee -a "$OUT/summary.txt"
   tail -25 $W/forest0.1/out/Run.out > $L/forest20_runout_tail_$ft.txt 2>/dev/null
 done
-if [ -z "${SWEEP:-}" ] && need 50 3.3M; then bench "$base" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.003:0.03; bench "$top" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.003:0.03; fi
+if fixed && need 50 3.3M; then best "$base" 0.003:0.03; best "$top" 0.003:0.03; fi
 if need 25 phases; then
   for t in "$base" "$top"; do
     COAST_GPU_PHASES=1 $C/$t/bin/sphcore -gpu $W/dp0.0047/CaseDambreak $work/ph_$t -tmax:0.05 -tout:0.05 > $L/phases_$t.log 2>&1
     { echo "phases $t:"; grep -A14 "GPU phases" $L/phases_$t.log; } >> "$OUT/summary.txt"
   done
 fi
-if [ -z "${SWEEP:-}" ] && need 45 12.6M; then bench "$base" "${bestMode}x$bestSplit" "$bestMode" "$bestSplit" 0.0019:0.015 40; fi
+if fixed && need 45 12.6M; then best "$base" 0.0019:0.015 40; fi
 wait
 tar czf "$OUT/logs.tar.gz" -C $work logs
 echo "elapsed $(( $(date +%s) - T0 )) s" | tee -a "$OUT/summary.txt"
