@@ -26,6 +26,7 @@ public:
     ~FileSource() override { ::close(fd_); }
     uint64_t size() const override { return size_; }
     const std::string& name() const override { return path_; }
+    void willNeed() const override { ::posix_fadvise(fd_, 0, 0, POSIX_FADV_WILLNEED); }  // a hint: errors ignored
     void readAt(uint64_t offset, void* dst, size_t n) const override {
         auto* out = static_cast<char*>(dst);
         while (n > 0) {
@@ -315,6 +316,17 @@ void Reader::readArray(const Array& a, void* dst, uint64_t dstBytes) const {
         throw UsageError("readArray: destination of " + std::to_string(dstBytes) + " bytes for array '" + a.name +
                          "' of " + std::to_string(a.fileDataSize) + " bytes");
     if (dstBytes) src_->readAt(static_cast<uint64_t>(a.fileOffset), dst, dstBytes);
+}
+
+void Reader::readArrayBytes(const Array& a, uint64_t offset, void* dst, uint64_t bytes) const {
+    const uint64_t size = a.loaded() ? a.dataSize() : a.fileDataSize;
+    if (offset > size || bytes > size - offset)
+        throw UsageError("readArrayBytes: bytes " + std::to_string(offset) + "+" + std::to_string(bytes) + " beyond array '" +
+                         a.name + "' of " + std::to_string(size) + " bytes");
+    if (bytes == 0) return;
+    if (a.loaded()) return void(std::memcpy(dst, a.bytes().data() + offset, bytes));
+    if (a.fileOffset < 0) throw UsageError("readArrayBytes: array '" + a.name + "' has no data in " + src_->name());
+    src_->readAt(static_cast<uint64_t>(a.fileOffset) + offset, dst, bytes);
 }
 
 void Reader::loadAll() {

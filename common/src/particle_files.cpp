@@ -1,5 +1,7 @@
 #include "coast/particle_files.h"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -202,15 +204,37 @@ template <class T> static void readInto(const bi4::Reader& r, const Array& a, st
     r.readArray(a, out.data(), out.size_bytes());
 }
 
-void PartDataFile::readIdp(std::span<uint32_t> out) const { readInto(reader_, partItem().array("Idp"), out); }
-void PartDataFile::readVel(std::span<float> out) const { readInto(reader_, partItem().array("Vel"), out); }
-void PartDataFile::readRhop(std::span<float> out) const { readInto(reader_, partItem().array("Rhop"), out); }
+// Elements first·per … of a (per elements a particle), the whole array through readArray (its size checked).
+template <class T>
+static void readSlice(const bi4::Reader& r, const Array& a, std::span<T> out, size_t first, size_t per, uint32_t count) {
+    if (first == 0 && out.size() == size_t(count) * per) return readInto(r, a, out);
+    if (out.size() % per != 0 || first > count || out.size() / per > count - first)
+        throw UsageError("PartDataFile: particles " + std::to_string(first) + "+" + std::to_string(out.size() / per) +
+                         " beyond the " + std::to_string(count) + " of '" + a.name + "'");
+    r.readArrayBytes(a, uint64_t(first) * per * sizeof(T), out.data(), out.size_bytes());
+}
 
-void PartDataFile::readPos(std::span<double> xyz) const {
-    if (posDouble_) return readInto(reader_, partItem().array("Posd"), xyz);
-    std::vector<float> tmp(xyz.size());
-    readInto(reader_, partItem().array("Pos"), std::span<float>(tmp));
-    for (size_t i = 0; i < tmp.size(); ++i) xyz[i] = tmp[i];
+void PartDataFile::readIdp(std::span<uint32_t> out, size_t first) const {
+    readSlice(reader_, partItem().array("Idp"), out, first, 1, count());
+}
+void PartDataFile::readVel(std::span<float> out, size_t first) const {
+    readSlice(reader_, partItem().array("Vel"), out, first, 3, count());
+}
+void PartDataFile::readRhop(std::span<float> out, size_t first) const {
+    readSlice(reader_, partItem().array("Rhop"), out, first, 1, count());
+}
+
+void PartDataFile::readPos(std::span<double> xyz, size_t first) const {
+    if (posDouble_) return readSlice(reader_, partItem().array("Posd"), xyz, first, 3, count());
+    if (xyz.size() % 3 != 0) throw UsageError("PartDataFile::readPos: not 3 coordinates per particle");
+    // Pos in pieces through a small buffer, each widened where it lands.
+    constexpr size_t kPiece = 3 * 4096;
+    float tmp[kPiece];
+    for (size_t done = 0; done < xyz.size(); done += kPiece) {
+        const size_t m = std::min(kPiece, xyz.size() - done);
+        readSlice(reader_, partItem().array("Pos"), std::span<float>(tmp, m), first + done / 3, 3, count());
+        for (size_t k = 0; k < m; ++k) xyz[done + k] = tmp[k];
+    }
 }
 
 void PartDataFile::readPos(std::span<float> xyz) const {

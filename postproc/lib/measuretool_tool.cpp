@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "coast/error.h"
 #include "coast/particle_files.h"
@@ -124,22 +125,27 @@ int run(const ToolOptions& opt) {
     // Shepard values at the points alone (the common case) take one pass over each part's particles; the
     // elevation's bisection and the linear fit query anywhere, so they keep the cell grid of the particles.
     const bool scatter = set.correction == Correction::Shepard && !elevation;
-    // Reads part i+1 while part i is measured: in the background, or by the scatter as one of its tasks.
-    PartPrefetcher reader(parts, !scatter);
-    const PartSnapshot& first = reader.next();
-    CaseBlocks blocks = CaseBlocks::load(dirData, fileXml, first.info);
+    // The scatter reads each part in slices as it sums them, opening part i+1 (and asking the system to read it
+    // ahead) as one of its tasks; the gather reads each part whole, part i+1 in the background.
+    std::optional<OpenPartFile> part, nextPart;
+    std::optional<PartPrefetcher> reader;
+    const PartSnapshot* snap = nullptr;
+    if (scatter) part.emplace(openPartFile(parts.front().path));
+    else reader.emplace(parts), snap = &reader->next();
+    const PartRootInfo firstInfo = scatter ? part->info : snap->info;
+    CaseBlocks blocks = CaseBlocks::load(dirData, fileXml, firstInfo);
     if (filter.usesMk() && !blocks.hasMk())
         throw UsageError("mk values are unknown: no Part_Head.ibi4 in " + dirData + "; give -filexml Case.xml");
-    const bool twoD = first.info.data2d;
+    const bool twoD = firstInfo.data2d;
     set.twoD = twoD;
     if (twoD) {  // 2-D data lie in the plane y = Data2dPosY; measure there whatever y was given
-        for (auto& p : points) p[1] = first.info.data2dPosY;
+        for (auto& p : points) p[1] = firstInfo.data2dPosY;
         for (auto& line : moving)
-            for (auto& p : line) p[1] = first.info.data2dPosY;
+            for (auto& p : line) p[1] = firstInfo.data2dPosY;
     }
     double threshold = twoD ? 0.4 : 0.5;
     if (auto v = opt.value("elevation"); v && !v->empty()) threshold = parseDouble(*v, "-elevation");
-    const SphKernel kernel(kind, first.info.h, twoD);
+    const SphKernel kernel(kind, firstInfo.h, twoD);
     set.pressure = std::find(keys.begin(), keys.end(), "press") != keys.end();  // else no pow per particle
     PointInterpolator interp(kernel, set);  // one for every part: its grid and buffers are reused
     ScatterInterpolator scatterer(kernel, set);
@@ -168,7 +174,12 @@ int run(const ToolOptions& opt) {
     std::vector<QueryBox> reach;
     std::vector<PointValues> values(points.size());
     for (size_t ip = 0; ip < parts.size(); ++ip) {
-        const PartSnapshot& snap = ip == 0 ? first : reader.next();
+        if (ip > 0) {
+            if (scatter) part.emplace(std::move(*nextPart));
+            else snap = &reader->next();
+        }
+        const uint32_t cpart = scatter ? part->cpart : snap->cpart;
+        const double time = scatter ? part->time : snap->time;
         if (!moving.empty()) {
             points = moving[lineOfPart[ip]];
             if (elevation) {
@@ -181,7 +192,13 @@ int run(const ToolOptions& opt) {
         size_t used = 0;
         if (scatter) {
             scatterer.setPoints(points);  // binned once, or again when they moved
-            scatterer.measure(snap, filter, blocks, values, reader.readAheadTask());
+            std::function<void()> openNext;
+            if (ip + 1 < parts.size())
+                openNext = [&, path = parts[ip + 1].path] {
+                    nextPart.emplace(openPartFile(path));
+                    nextPart->file.willNeed();  // from disk while this part is summed, where it is not cached
+                };
+            scatterer.measure(*part, filter, blocks, values, openNext);
             used = scatterer.particlesUsed();
         } else {
             reach.clear();  // the points and, for the elevation's bisection, each column's whole height
@@ -190,16 +207,16 @@ int run(const ToolOptions& opt) {
             // Only the particles within a support of the reach's bounding box can enter a sum: with gauges that
             // is a few thousand of millions, and the masses, the cells and the binning then cost next to nothing.
             if (reach.empty()) {
-                filter.select(snap, blocks, members);
+                filter.select(*snap, blocks, members);
             } else {
                 const QueryBox near = grownBounds(reach, kernel.support());
-                filter.within(near.lo, near.hi).select(snap, blocks, members);
+                filter.within(near.lo, near.hi).select(*snap, blocks, members);
             }
-            resizeLarge(mass, snap.size());
+            resizeLarge(mass, snap->size());
             BlockLookup lookup(blocks);
             for (uint32_t i : members)
-                mass[i] = static_cast<float>(isBoundary(lookup.typeOf(snap.idp[i])) ? snap.info.massBound : snap.info.massFluid);
-            interp.setParticles(snap, members, mass, &reach);  // bins only the particles near them
+                mass[i] = static_cast<float>(isBoundary(lookup.typeOf(snap->idp[i])) ? snap->info.massBound : snap->info.massFluid);
+            interp.setParticles(*snap, members, mass, &reach);  // bins only the particles near them
             const long np = static_cast<long>(points.size());
             // A few gauges are measured on this thread (see CellGrid::kParallelMembers).
 #pragma omp parallel for schedule(dynamic, 64) if (np >= 256)
@@ -211,7 +228,7 @@ int run(const ToolOptions& opt) {
             const MeasureVar& mv = measureVar(keys[t]);
             std::vector<float> row(points.size() * mv.components);
             for (size_t i = 0; i < points.size(); ++i) mv.extract(values[i], &row[i * mv.components]);
-            tables[t].addPart(snap.cpart, snap.time, row);
+            tables[t].addPart(cpart, time, row);
             if (!vtkPath.empty()) cloud.fields.push_back({mv.label, mv.units, mv.components, row});
         }
         if (elevation) {
@@ -219,12 +236,12 @@ int run(const ToolOptions& opt) {
             const long nc = static_cast<long>(columns.size());
 #pragma omp parallel for schedule(dynamic, 8) if (nc >= 16)
             for (long c = 0; c < nc; ++c) row[c] = static_cast<float>(waterElevation(interp, columns[c], threshold, set.dummy));
-            elevTable.addPart(snap.cpart, snap.time, row);
+            elevTable.addPart(cpart, time, row);
         }
         if (!vtkPath.empty()) {
             for (const auto& p : points)
                 for (int k = 0; k < 3; ++k) cloud.pos.push_back(static_cast<float>(p[k]));
-            std::string f = partSeriesName(vtkStem, snap.cpart, ".vtk");
+            std::string f = partSeriesName(vtkStem, cpart, ".vtk");
             writeLegacyVtk(f, cloud);
             outputs.add(f);
         }

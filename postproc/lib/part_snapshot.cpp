@@ -10,24 +10,37 @@
 
 namespace coast::post {
 
-void readSnapshot(const std::string& path, PartSnapshot& s) {
-    PartDataFile f = PartDataFile::open(path);
+OpenPartFile openPartFile(const std::string& path) {
+    OpenPartFile p{PartDataFile::open(path), 0, 0, {}};
+    const PartDataFile& f = p.file;
     if (f.info().npiece > 1)
         throw FormatError(path, "", "data split in pieces (Npiece = " + std::to_string(f.info().npiece) + ") is not supported");
-    const size_t n = f.count();
-    s.cpart = f.state().cpart;
-    s.time = f.state().timeStep;
-    s.info = f.info();
+    p.cpart = f.state().cpart;
+    p.time = f.state().timeStep;
+    p.info = f.info();
+    // Spec §2.2: Data2dPosY = DBL_MAX means "the y of the first particle".
+    if (p.info.data2d && p.info.data2dPosY >= std::numeric_limits<double>::max() && f.count() > 0) {
+        double first[3];
+        f.readPos(std::span<double>(first, 3), 0);
+        p.info.data2dPosY = first[1];
+    }
+    return p;
+}
+
+void readSnapshot(const std::string& path, PartSnapshot& s) {
+    const OpenPartFile p = openPartFile(path);
+    const size_t n = p.size();
+    s.cpart = p.cpart;
+    s.time = p.time;
+    s.info = p.info;
     resizeLarge(s.idp, n);
     resizeLarge(s.pos, 3 * n);
     resizeLarge(s.vel, 3 * n);
     resizeLarge(s.rhop, n);
-    f.readIdp(s.idp);
-    f.readPos(std::span<double>(s.pos));
-    f.readVel(s.vel);
-    f.readRhop(s.rhop);
-    // Spec §2.2: Data2dPosY = DBL_MAX means "the y of the first particle".
-    if (s.info.data2d && s.info.data2dPosY >= std::numeric_limits<double>::max() && n > 0) s.info.data2dPosY = s.pos[1];
+    p.file.readIdp(s.idp);
+    p.file.readPos(std::span<double>(s.pos));
+    p.file.readVel(s.vel);
+    p.file.readRhop(s.rhop);
 }
 
 namespace {

@@ -20,6 +20,18 @@ struct PartSnapshot {
     size_t size() const { return idp.size(); }
 };
 
+// A Part file opened, its arrays not yet read: the header checked and its constants resolved (Data2dPosY), for
+// readSnapshot and for passes that read the arrays in slices (measuretool's scatter).
+struct OpenPartFile {
+    PartDataFile file;
+    uint32_t cpart = 0;
+    double time = 0;
+    PartRootInfo info;
+
+    size_t size() const { return file.count(); }
+};
+OpenPartFile openPartFile(const std::string& path);
+
 // Reads a Part file into `s`, reusing its buffers (no reallocation once large enough).
 void readSnapshot(const std::string& path, PartSnapshot& s);
 

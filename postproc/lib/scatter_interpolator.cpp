@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
+#include <mutex>
+#include <utility>
 
 #include "large_buffer.h"
 #include "parallel_tasks.h"
@@ -12,40 +15,60 @@ namespace coast::post {
 
 namespace {
 
-// One range of particles scattered into its own sums, in steps through small buffers: the pairs (particle,
-// point) within the support, listed without a branch per candidate (a loop over each particle's hits
-// mispredicted its count about once a particle); then the kernel of every pair, in a loop the compiler
+// The slice of particles [c0, c1) of a range.
+
+// One range of particles scattered into its own sums, slice after slice, in steps through small buffers: the
+// pairs (particle, point) within the support, listed without a branch per candidate (a loop over each particle's
+// hits mispredicted its count about once a particle); then the kernel of every pair, in a loop the compiler
 // vectorises; then the terms, particle by particle. Kernel: one of SphKernel's formulas, chosen once per range.
 template <class Kernel> class RangeScatter {
 public:
-    RangeScatter(const PartSnapshot& snap, const PointBins& bins, const Kernel& kernel, double support, bool pressure,
+    RangeScatter(const PartRootInfo& info, const PointBins& bins, const Kernel& kernel, double support, bool pressure,
                  KernelSums* acc)
-        : bins_(bins.lookup()), pts_(bins.points().data()), kernel_(kernel), eos_(EquationOfState::of(snap.info)),
-          r2_(support * support), vel_(snap.vel.data()), rhop_(snap.rhop.data()), pressure_(pressure),
-          acc_(acc) {}
+        : bins_(bins.lookup()), pts_(bins.points().data()), kernel_(kernel), eos_(EquationOfState::of(info)),
+          r2_(support * support), massBound_(static_cast<float>(info.massBound)),
+          massFluid_(static_cast<float>(info.massFluid)), pressure_(pressure), acc_(acc) {}
 
-    // Returns the number of particles that entered some sum.
-    size_t run(const PartSnapshot& snap, const ParticleFilter& filter, const CaseBlocks& blocks, size_t i0, size_t i1) {
+    size_t used() const { return used_; }  // particles that entered some sum
+
+    // The slice's particles, in order; their terms are all added when it returns (the slice may then go).
+    void run(const ParticleSlice& s, const std::function<void(size_t, size_t)>& rest, const ParticleFilter& filter,
+             const CaseBlocks& blocks) {
+        // A block of particles whose box meets no list is passed over whole: in a Part file's order neighbours
+        // follow each other, and most of a part lies far from a few gauges. Only the others' ids, velocities and
+        // densities are read, a run of such blocks at a time.
+        const size_t nb = (s.count + kBlock - 1) / kBlock;
+        bool seen[kSliceBlocks];
+        for (size_t b = 0; b < nb; ++b) {
+            const size_t m = std::min(kBlock, s.count - b * kBlock);
+            double lo[3], hi[3];
+            boxOf(&s.pos[3 * b * kBlock], m, lo, hi);
+            seen[b] = lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2] && bins_.anyListIn(lo, hi);
+        }
+        if (rest)
+            for (size_t b = 0; b < nb;) {
+                if (!seen[b]) { ++b; continue; }
+                const size_t first = b;
+                while (b < nb && seen[b]) ++b;
+                rest(first * kBlock, std::min(s.count, b * kBlock));
+            }
+        slice_ = s;
         BlockLookup lookup(blocks);
-        const float massBound = static_cast<float>(snap.info.massBound), massFluid = static_cast<float>(snap.info.massFluid);
-        const uint32_t* idp = snap.idp.data();
-        const double* pos = snap.pos.data();
+        const float massBound = massBound_, massFluid = massFluid_;
+        const uint32_t* idp = s.idp;
+        const double* pos = s.pos;
         const bool byBlock = filter.decidesByBlock();
         uint32_t runFirst = 0, runCount = 0;  // ids sharing the decision below (none yet)
         bool runKeep = false;
         float runMass = 0;
         uint32_t cell[kBlock];
-        for (size_t b0 = i0; b0 < i1; b0 += kBlock) {
-            // A block of particles whose box meets no list is passed over whole: in a Part file's order
-            // neighbours follow each other, and most of a part lies far from a few gauges.
-            const size_t m = std::min(kBlock, i1 - b0);
+        for (size_t b0 = 0; b0 < s.count; b0 += kBlock) {
+            if (!seen[b0 / kBlock]) continue;
+            const size_t m = std::min(kBlock, s.count - b0);
             const double* bp = &pos[3 * b0];
-            double lo[3], hi[3];
-            boxOf(bp, m, lo, hi);
-            if (!(lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2]) || !bins_.anyListIn(lo, hi)) continue;
             bins_.cells(bp, m, cell);
             for (size_t j = 0; j < m; ++j) {
-                const size_t i = b0 + j;
+                const size_t i = b0 + j;  // in the slice
                 const double* p = &bp[3 * j];
                 const auto near = bins_.listOf(cell[j]);
                 if (near.empty()) continue;  // a particle far from every point: one lookup
@@ -83,7 +106,6 @@ public:
             }
         }
         flush();
-        return used_;
     }
 
 private:
@@ -110,6 +132,8 @@ private:
     }
 
     static constexpr size_t kBlock = 256, kHits = 1024, kParticles = 256;
+    static constexpr size_t kSliceBlocks = ScatterInterpolator::kSliceParticles / kBlock;
+    static_assert(ScatterInterpolator::kSliceParticles % kBlock == 0);
 
     void flush() {
         const Kernel kernel = kernel_;
@@ -118,20 +142,30 @@ private:
         double* __restrict w = w_;
         for (size_t h = 0; h < hits; ++h) w[h] = kernel.w(std::sqrt(d2[h]));
         // Each particle's values once (a long list's pieces repeat a particle: the same values again).
+        const float* rhop = slice_.rhop;
+        const float* vel = slice_.vel;
         for (size_t k = 0; k < particles; ++k) {
             const size_t i = particle_[k];
-            rho_[k] = rhop_[i];
-            const float* v = &vel_[3 * i];
-            speed_[k] = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
-            volume_[k] = double(mass_[k]) / double(rho_[k]);  // m / ρ, the same for all its hits
-            used_ += i != last_;
-            last_ = i;
+            rho_[k] = rhop[i];
+            for (int c = 0; c < 3; ++c) v_[c][k] = vel[3 * i + c];
+            used_ += slice_.first + i != last_;
+            last_ = slice_.first + i;
+        }
+        // The square roots and divisions in vectors (with the slice in cache they were the loop's cost).
+        {
+            const float *__restrict vx = v_[0], *__restrict vy = v_[1], *__restrict vz = v_[2];
+            const float *__restrict mass = mass_, *__restrict rho = rho_;
+            double *__restrict speed = speed_, *__restrict volume = volume_;
+            for (size_t k = 0; k < particles; ++k) {
+                speed[k] = std::sqrt(double(vx[k]) * vx[k] + double(vy[k]) * vy[k] + double(vz[k]) * vz[k]);
+                volume[k] = double(mass[k]) / double(rho[k]);  // m / ρ, the same for all its hits
+            }
         }
         if (pressure_) eos_.pressures(rho_, particles, press_);
         size_t h = 0;
         for (size_t k = 0; k < particles; ++k) {
             // KernelSums::add, as the gather path (mass stored as a float there too).
-            const float* v = &vel_[3 * size_t(particle_[k])];
+            const float* v = &vel[3 * size_t(particle_[k])];
             const double m = mass_[k], volume = volume_[k], speed = speed_[k], rho = rho_[k];
             const double press = pressure_ ? double(press_[k]) : 0.0;
             for (const size_t e = end_[k]; h < e; ++h) acc_[point_[h]].add(m, volume, w[h], v, speed, rho, press, pressure_);
@@ -145,33 +179,59 @@ private:
     const Kernel kernel_;
     const EquationOfState eos_;
     const double r2_;
-    const float* vel_;
-    const float* rhop_;
+    const float massBound_, massFluid_;
     const bool pressure_;
     KernelSums* acc_;
-    size_t hits_ = 0, particles_ = 0, used_ = 0, last_ = SIZE_MAX;  // last_: the last particle counted in used_
+    ParticleSlice slice_;  // of the particles buffered (indices into it)
+    size_t hits_ = 0, particles_ = 0, used_ = 0, last_ = SIZE_MAX;  // last_: the last particle counted in used_ (in the part)
     uint32_t point_[kHits];  // per hit
     double d2_[kHits], w_[kHits];
     uint32_t particle_[kParticles], end_[kParticles];  // per particle with hits: index, end of its hits
     float mass_[kParticles], rho_[kParticles], press_[kParticles];
     double speed_[kParticles], volume_[kParticles];
+    float v_[3][kParticles];  // velocity components
 };
 
-// One range's scatter, compiled twice: for x86-64-v3 (AVX2: the cells, boxes and kernels in vectors twice as wide;
-// 14% less time on the bench's part) and for any x86-64, the loader picking one by the CPU. Everything it calls
-// is inlined into each copy (flatten), and no copy contracts a multiply and an add into one (-ffp-contract=off
-// for this file): both give the same bits.
+template <class Kernel>
+size_t scatterSlices(const PartRootInfo& info, const PointBins& bins, const Kernel& kernel, double support, bool pressure,
+                     const ParticleFilter& filter, const CaseBlocks& blocks, size_t i0, size_t i1,
+                     const SliceSource& slice, KernelSums* acc) {
+    RangeScatter scatter(info, bins, kernel, support, pressure, acc);
+    constexpr size_t step = ScatterInterpolator::kSliceParticles;
+    for (size_t c0 = i0; c0 < i1; c0 += step)
+        scatter.run(slice.positions(c0, std::min(i1, c0 + step)), slice.rest, filter, blocks);
+    return scatter.used();
+}
+
+template <class... A> size_t scatterRangeOf(const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins,
+                                            bool pressure, A&&... rest) {
+    if (kernel.kind() == KernelKind::Wendland)
+        return scatterSlices(info, bins, kernel.wendland(), kernel.support(), pressure, std::forward<A>(rest)...);
+    return scatterSlices(info, bins, kernel.cubic(), kernel.support(), pressure, std::forward<A>(rest)...);
+}
+
+// One range's scatter, slice after slice, compiled twice: for x86-64-v3 (AVX2: the cells, boxes and kernels in
+// vectors twice as wide; 10% less time on the bench's part) and for any x86-64, chosen by the CPU. Everything they
+// call is inlined into each (flatten), and neither contracts a multiply and an add into one (-ffp-contract=off for
+// this file): both give the same bits. (Not target_clones: GCC 12 takes its dispatcher for a function that cannot
+// throw, and a read error thrown through it called std::terminate.) Returns the particles that entered some sum.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("arch=x86-64-v3", "default"), flatten))
+#define COAST_SCATTER_V3 1
+__attribute__((target("arch=x86-64-v3"), flatten)) size_t scatterRangeV3(
+    const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins, bool pressure, const ParticleFilter& filter,
+    const CaseBlocks& blocks, size_t i0, size_t i1, const SliceSource& slice, KernelSums* acc) {
+    return scatterRangeOf(kernel, info, bins, pressure, filter, blocks, i0, i1, slice, acc);
+}
 #endif
-size_t scatterRange(const PartSnapshot& snap, const PointBins& bins, const SphKernel& kernel, bool pressure,
-                    const ParticleFilter& filter, const CaseBlocks& blocks, size_t i0, size_t i1, KernelSums* acc) {
-    if (kernel.kind() == KernelKind::Wendland) {
-        RangeScatter scatter(snap, bins, kernel.wendland(), kernel.support(), pressure, acc);
-        return scatter.run(snap, filter, blocks, i0, i1);
-    }
-    RangeScatter scatter(snap, bins, kernel.cubic(), kernel.support(), pressure, acc);
-    return scatter.run(snap, filter, blocks, i0, i1);
+
+__attribute__((flatten)) size_t scatterRange(const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins,
+                                             bool pressure, const ParticleFilter& filter, const CaseBlocks& blocks,
+                                             size_t i0, size_t i1, const SliceSource& slice, KernelSums* acc) {
+#ifdef COAST_SCATTER_V3
+    static const bool v3 = __builtin_cpu_supports("x86-64-v3");
+    if (v3) return scatterRangeV3(kernel, info, bins, pressure, filter, blocks, i0, i1, slice, acc);
+#endif
+    return scatterRangeOf(kernel, info, bins, pressure, filter, blocks, i0, i1, slice, acc);
 }
 
 }  // namespace
@@ -189,9 +249,58 @@ int ScatterInterpolator::rangesFor(size_t particles) {
     return static_cast<int>(std::clamp<size_t>(particles / kParticlesPerRange, 1, 16));
 }
 
+// Buffers for one slice of a Part file, reused from part to part: a task takes one, and gives it back.
+struct ScatterInterpolator::SliceBuffers {
+    size_t first = 0;  // the part's particle at index 0
+    std::vector<uint32_t> idp;
+    std::vector<double> pos;
+    std::vector<float> vel, rhop;
+};
+
+struct ScatterInterpolator::SlicePool {
+    std::mutex mutex;
+    std::vector<std::unique_ptr<SliceBuffers>> spare;
+};
+
+ScatterInterpolator::ScatterInterpolator(SphKernel kernel, InterpolationSettings s)
+    : kernel_(kernel), set_(s), pool_(std::make_unique<SlicePool>()) {}
+ScatterInterpolator::~ScatterInterpolator() = default;
+
 void ScatterInterpolator::measure(const PartSnapshot& snap, const ParticleFilter& filter, const CaseBlocks& blocks,
                                   std::vector<PointValues>& out, const std::function<void()>& alongside) {
-    const size_t np = bins_.points().size(), n = snap.size();
+    sumRanges(snap.info, snap.size(), nullptr, [&](SliceBuffers*) {
+        return SliceSource{[&](size_t c0, size_t c1) {
+                               return ParticleSlice{c0, c1 - c0, &snap.idp[c0], &snap.pos[3 * c0], &snap.vel[3 * c0], &snap.rhop[c0]};
+                           },
+                           {}};
+    }, filter, blocks, out, alongside);
+}
+
+void ScatterInterpolator::measure(const OpenPartFile& part, const ParticleFilter& filter, const CaseBlocks& blocks,
+                                  std::vector<PointValues>& out, const std::function<void()>& alongside) {
+    const PartDataFile& f = part.file;
+    sumRanges(part.info, part.size(), pool_.get(), [&](SliceBuffers* b) {
+        return SliceSource{[&f, b](size_t c0, size_t c1) {
+                               const size_t m = c1 - c0;  // at most kSliceParticles: the buffers never grow past it
+                               b->first = c0;
+                               b->idp.resize(m), b->pos.resize(3 * m), b->vel.resize(3 * m), b->rhop.resize(m);
+                               f.readPos(std::span<double>(b->pos), c0);
+                               return ParticleSlice{c0, m, b->idp.data(), b->pos.data(), b->vel.data(), b->rhop.data()};
+                           },
+                           [&f, b](size_t j0, size_t j1) {
+                               const size_t m = j1 - j0;
+                               f.readIdp(std::span<uint32_t>(&b->idp[j0], m), b->first + j0);
+                               f.readVel(std::span<float>(&b->vel[3 * j0], 3 * m), b->first + j0);
+                               f.readRhop(std::span<float>(&b->rhop[j0], m), b->first + j0);
+                           }};
+    }, filter, blocks, out, alongside);
+}
+
+void ScatterInterpolator::sumRanges(const PartRootInfo& info, size_t n, SlicePool* pool,
+                                    const std::function<SliceSource(SliceBuffers*)>& source,
+                                    const ParticleFilter& filter, const CaseBlocks& blocks, std::vector<PointValues>& out,
+                                    const std::function<void()>& alongside) {
+    const size_t np = bins_.points().size();
     const int ranges = rangesFor(n);
     resizeLarge(partial_, size_t(ranges) * np);  // each range clears its own
     usedOfRange_.assign(size_t(ranges), 0);
@@ -203,7 +312,18 @@ void ScatterInterpolator::measure(const PartSnapshot& snap, const ParticleFilter
         KernelSums* acc = &partial_[size_t(r) * np];
         std::fill(acc, acc + np, KernelSums{});  // by the thread that sums into them
         const size_t i0 = n * size_t(r) / size_t(ranges), i1 = n * size_t(r + 1) / size_t(ranges);
-        usedOfRange_[size_t(r)] = scatterRange(snap, bins_, kernel_, set_.pressure, filter, blocks, i0, i1, acc);
+        std::unique_ptr<SliceBuffers> buffers;  // the pool's, or new
+        if (pool) {
+            const std::lock_guard<std::mutex> lock(pool->mutex);
+            if (!pool->spare.empty()) buffers = std::move(pool->spare.back()), pool->spare.pop_back();
+        }
+        if (pool && !buffers) buffers = std::make_unique<SliceBuffers>();
+        usedOfRange_[size_t(r)] =
+            scatterRange(kernel_, info, bins_, set_.pressure, filter, blocks, i0, i1, source(buffers.get()), acc);
+        if (pool) {  // back for the next range or part (after a read error they are freed, and the tool stops)
+            const std::lock_guard<std::mutex> lock(pool->mutex);
+            pool->spare.push_back(std::move(buffers));
+        }
     });
     // The ranges' sums added in range order (the same bits whatever ran where), on all threads by points.
     sums_.assign(np, KernelSums{});

@@ -2,6 +2,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "case_blocks.h"
@@ -13,6 +14,22 @@
 
 namespace coast::post {
 
+// Particles first … first + count − 1 of a part, where they lie: a snapshot's arrays, or a slice read into buffers.
+struct ParticleSlice {
+    size_t first = 0, count = 0;
+    const uint32_t* idp = nullptr;
+    const double* pos = nullptr;  // 3 per particle
+    const float* vel = nullptr;   // 3 per particle
+    const float* rhop = nullptr;
+};
+
+// Where a range's slices come from: `positions` gives the slice [c0, c1) with at least its positions; `rest`, where
+// given, then reads the other arrays of its particles [j0, j1) (in the slice): only those of blocks a point may see.
+struct SliceSource {
+    std::function<ParticleSlice(size_t c0, size_t c1)> positions;
+    std::function<void(size_t j0, size_t j1)> rest;
+};
+
 // SPH sums at fixed points in one pass over a part's particles: each particle finds the points within a
 // kernel support through PointBins and adds its terms to theirs, so no part needs a cell grid or a sort
 // of its particles. The terms are PointInterpolator's (same pairs, same values, mass from the type);
@@ -20,7 +37,8 @@ namespace coast::post {
 // the elevation's bisection query at will: they need PointInterpolator).
 class ScatterInterpolator {
 public:
-    ScatterInterpolator(SphKernel kernel, InterpolationSettings s) : kernel_(kernel), set_(s) {}
+    ScatterInterpolator(SphKernel kernel, InterpolationSettings s);
+    ~ScatterInterpolator();
 
     // The points measured; binned again only when they differ from the last ones (moving points).
     void setPoints(const std::vector<std::array<double, 3>>& points);
@@ -33,6 +51,13 @@ public:
     // share the cores with it instead of competing with it); its exception is rethrown.
     void measure(const PartSnapshot& snap, const ParticleFilter& filter, const CaseBlocks& blocks,
                  std::vector<PointValues>& out, const std::function<void()>& alongside = {});
+    // The same sums, bit for bit, over a Part file read slice by slice (kSliceParticles) by the thread that sums
+    // them into buffers small enough to stay in its cache: the part is never whole in memory, so its bytes cross
+    // memory once (from the page cache) instead of three times (copied out, written, read again), and no
+    // part-sized buffer is ever faulted in. Read errors are thrown from here.
+    void measure(const OpenPartFile& part, const ParticleFilter& filter, const CaseBlocks& blocks,
+                 std::vector<PointValues>& out, const std::function<void()>& alongside = {});
+    static constexpr size_t kSliceParticles = 16384;  // 704 KB of buffers with Posd
 
     const std::vector<KernelSums>& sums() const { return sums_; }  // of the last measure
     size_t particlesUsed() const { return used_; }                 // particles in some point's sum
@@ -43,6 +68,12 @@ public:
     static int rangesFor(size_t particles);
 
 private:
+    struct SliceBuffers;
+    struct SlicePool;
+    void sumRanges(const PartRootInfo& info, size_t n, SlicePool* pool,
+                   const std::function<SliceSource(SliceBuffers*)>& source,
+                   const ParticleFilter& filter, const CaseBlocks& blocks, std::vector<PointValues>& out,
+                   const std::function<void()>& alongside);
     SphKernel kernel_;
     InterpolationSettings set_;
     PointBins bins_;
@@ -52,6 +83,7 @@ private:
     std::vector<KernelSums> sums_;
     std::vector<size_t> usedOfRange_;
     size_t used_ = 0;
+    std::unique_ptr<SlicePool> pool_;
 };
 
 }  // namespace coast::post

@@ -11,6 +11,7 @@ add_executable(coast_postproc_tests
   scatter_interpolation_test.cpp
   percent_g_test.cpp
   part_prefetcher_test.cpp
+  sliced_scatter_test.cpp
   measuretool_test.cpp
   runup_test.cpp
   isosurface_test.cpp

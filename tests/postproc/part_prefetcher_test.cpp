@@ -1,4 +1,4 @@
-// PartPrefetcher hands out the parts in order whether it reads ahead itself or the caller runs the read.
+// PartPrefetcher hands out the parts in order, read ahead in the background, and a read error at its part.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -29,31 +29,20 @@ std::vector<PartFileRef> threeParts(const fs::path& dir) {
 
 }  // namespace
 
-TEST(PartPrefetcher, InOrderInTheBackgroundOrByTheCallersTask) {
+TEST(PartPrefetcher, InOrderReadInTheBackground) {
     const fs::path dir = test::scratchDir("prefetcher") / "data";
     const auto parts = threeParts(dir);
     ASSERT_EQ(parts.size(), 3u);
-    PartPrefetcher background(parts);
-    for (uint32_t k = 0; k < 3; ++k) EXPECT_EQ(background.next().pos[0], double(k));
-    EXPECT_THROW(background.readAheadTask(), UsageError);
-
-    PartPrefetcher caller(parts, false);
-    EXPECT_EQ(caller.next().pos[0], 0.0);
-    auto task = caller.readAheadTask();
-    ASSERT_TRUE(task);
-    task();  // part 1 read here...
-    EXPECT_EQ(caller.next().pos[0], 1.0);
-    EXPECT_EQ(caller.next().pos[0], 2.0);  // ...part 2 by next() itself, no task having run
-    EXPECT_FALSE(caller.readAheadTask());  // nothing after the last part
-    EXPECT_THROW(caller.next(), UsageError);
+    PartPrefetcher reader(parts);
+    for (uint32_t k = 0; k < 3; ++k) EXPECT_EQ(reader.next().pos[0], double(k));
+    EXPECT_THROW(reader.next(), UsageError);
 }
 
-TEST(PartPrefetcher, TheReadAheadTaskThrowsTheReadError) {
+TEST(PartPrefetcher, AReadErrorSurfacesAtItsPart) {
     const fs::path dir = test::scratchDir("prefetcher_bad") / "data";
     const auto parts = threeParts(dir);
     fs::resize_file(parts[1].path, fs::file_size(parts[1].path) / 2);  // part 1 cut short
-    PartPrefetcher caller(parts, false);
-    caller.next();
-    auto task = caller.readAheadTask();
-    EXPECT_THROW(task(), FormatError);
+    PartPrefetcher reader(parts);
+    EXPECT_EQ(reader.next().pos[0], 0.0);
+    EXPECT_THROW(reader.next(), FormatError);
 }

@@ -65,12 +65,15 @@ public:
     const std::string& path() const { return reader_.path(); }
     const bi4::Item& partItem() const { return reader_.file().root().children.front(); }
 
-    // Straight into caller memory; sizes must be count(), 3·count(), … elements.
-    void readIdp(std::span<uint32_t> out) const;
-    void readPos(std::span<double> xyz) const;  // Pos (float) is widened
-    void readPos(std::span<float> xyz) const;   // Posd (double) is narrowed
-    void readVel(std::span<float> xyz) const;
-    void readRhop(std::span<float> out) const;
+    // Straight into caller memory: the particles first … first + n − 1, out holding n (Idp, Rhop) or 3·n (Pos,
+    // Vel) elements; reading all of them, n = count().
+    void readIdp(std::span<uint32_t> out, size_t first = 0) const;
+    void readPos(std::span<double> xyz, size_t first = 0) const;  // Pos (float) is widened
+    void readPos(std::span<float> xyz) const;                     // Posd (double) is narrowed
+    void readVel(std::span<float> xyz, size_t first = 0) const;
+    void readRhop(std::span<float> out, size_t first = 0) const;
+    // The whole file will be read soon: read ahead from disk where it is not cached.
+    void willNeed() const { reader_.willNeed(); }
 
 private:
     explicit PartDataFile(bi4::Reader r);
