@@ -22,8 +22,9 @@ public:
 
     // Non-finite points are listed in no cell (they see no particle). Cells of reach / cellsPerReach: the
     // smaller, the fewer candidates per particle (2.2 M for the bench's 5,000 points with 2, 1.7 M with 3,
-    // 1.4 M with 4) but the more cells to look up; 3 measured fastest.
-    void build(const std::vector<std::array<double, 3>>& points, double reach, int cellsPerReach = 3);
+    // 1.4 M with 4) but the more cells to look up; 4 measured fastest (3 before measuretool read its parts
+    // in slices that stay in cache; 5 slower again).
+    void build(const std::vector<std::array<double, 3>>& points, double reach, int cellsPerReach = 4);
 
     // Where a position's list is: plain values and pointers, to copy into a hot loop's locals.
     struct Lookup {
