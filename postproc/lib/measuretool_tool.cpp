@@ -147,6 +147,7 @@ int run(const ToolOptions& opt) {
     if (auto v = opt.value("elevation"); v && !v->empty()) threshold = parseDouble(*v, "-elevation");
     const SphKernel kernel(kind, firstInfo.h, twoD);
     set.pressure = std::find(keys.begin(), keys.end(), "press") != keys.end();  // else no pow per particle
+    set.speed = std::find(keys.begin(), keys.end(), "vel.m") != keys.end();     // else no square root
     PointInterpolator interp(kernel, set);  // one for every part: its grid and buffers are reused
     ScatterInterpolator scatterer(kernel, set);
 

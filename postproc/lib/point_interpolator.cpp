@@ -30,8 +30,8 @@ KernelSums PointInterpolator::sums(const std::array<double, 3>& p) const {
     grid_.forEachNear(p, kernel_.support(), [&](uint32_t j, double r) {
         const double m = (*mass_)[j], rho = snap_->rhop[j];
         const float* v = &snap_->vel[3 * size_t(j)];
-        s.add(m, m / rho, kernel_.w(r), v, std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]),
-              rho, set_.pressure ? double(press_[j]) : 0.0, set_.pressure);
+        const double speed = set_.speed ? std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]) : 0.0;
+        s.add(m / rho, kernel_.w(r), v, speed, rho, set_.pressure ? double(press_[j]) : 0.0, set_.speed, set_.pressure);
     });
     return s;
 }

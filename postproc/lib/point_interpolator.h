@@ -10,24 +10,23 @@
 namespace coast::post {
 
 // Raw SPH sums at a point over the chosen particles j (V_j = m_j/ρ_j): the kernel sum Σ V_j W and
-// the V_j W-weighted sums of velocity, density and pressure.
+// the V_j W-weighted sums of velocity, speed, density and pressure.
 struct KernelSums {
     double kernelSum = 0;   // Σ V_j W_j (1 inside a full kernel; ~0.5 at a free surface)
-    double massSum = 0;     // Σ m_j W_j: the SPH density estimate
     std::array<double, 3> vel{};
     double velMag = 0;      // Σ V_j W |v_j|: MeasureTool's Vel.m interpolates the speed, not the vector
     double rhop = 0, press = 0;
     uint32_t neighbours = 0;
 
-    // One particle's terms, W = w at its distance: mass m, volume m/rho, velocity v (3 floats) and speed |v|;
-    // the one formula of both the gather (PointInterpolator) and the scatter (ScatterInterpolator).
-    void add(double m, double volume, double w, const float* v, double speed, double rho, double pressure,
+    // One particle's terms, W = w at its distance: volume m/rho, velocity v (3 floats), speed |v| and pressure,
+    // the last two only where asked for; the one formula of both the gather (PointInterpolator) and the
+    // scatter (ScatterInterpolator).
+    void add(double volume, double w, const float* v, double speed, double rho, double pressure, bool withSpeed,
              bool withPressure) {
         const double vw = volume * w;
         kernelSum += vw;
-        massSum += m * w;
         for (int k = 0; k < 3; ++k) vel[k] += vw * v[k];
-        velMag += vw * speed;
+        if (withSpeed) velMag += vw * speed;
         rhop += vw * rho;
         if (withPressure) press += vw * pressure;
         ++neighbours;
@@ -55,6 +54,7 @@ struct InterpolationSettings {
     Correction correction = Correction::Shepard;
     bool twoD = false;        // the linear fit then ignores y
     bool pressure = true;     // false: pressures are neither computed nor interpolated (press stays 0)
+    bool speed = true;        // false: speeds are neither computed nor interpolated (velMag stays 0)
 };
 
 // The Shepard-corrected values of one point's sums, or the dummy (or the raw sums) below the limit;

@@ -23,11 +23,11 @@ namespace {
 // vectorises; then the terms, particle by particle. Kernel: one of SphKernel's formulas, chosen once per range.
 template <class Kernel> class RangeScatter {
 public:
-    RangeScatter(const PartRootInfo& info, const PointBins& bins, const Kernel& kernel, double support, bool pressure,
-                 KernelSums* acc)
+    RangeScatter(const PartRootInfo& info, const PointBins& bins, const Kernel& kernel, double support,
+                 const InterpolationSettings& set, KernelSums* acc)
         : bins_(bins.lookup()), pts_(bins.points().data()), kernel_(kernel), eos_(EquationOfState::of(info)),
           r2_(support * support), massBound_(static_cast<float>(info.massBound)),
-          massFluid_(static_cast<float>(info.massFluid)), pressure_(pressure), acc_(acc) {}
+          massFluid_(static_cast<float>(info.massFluid)), pressure_(set.pressure), speed_(set.speed), acc_(acc) {}
 
     size_t used() const { return used_; }  // particles that entered some sum
 
@@ -155,20 +155,21 @@ private:
         {
             const float *__restrict vx = v_[0], *__restrict vy = v_[1], *__restrict vz = v_[2];
             const float *__restrict mass = mass_, *__restrict rho = rho_;
-            double *__restrict speed = speed_, *__restrict volume = volume_;
-            for (size_t k = 0; k < particles; ++k) {
-                speed[k] = std::sqrt(double(vx[k]) * vx[k] + double(vy[k]) * vy[k] + double(vz[k]) * vz[k]);
-                volume[k] = double(mass[k]) / double(rho[k]);  // m / ρ, the same for all its hits
-            }
+            double *__restrict speed = speedOf_, *__restrict volume = volume_;
+            for (size_t k = 0; k < particles; ++k) volume[k] = double(mass[k]) / double(rho[k]);  // m / ρ, for all its hits
+            if (speed_)
+                for (size_t k = 0; k < particles; ++k)
+                    speed[k] = std::sqrt(double(vx[k]) * vx[k] + double(vy[k]) * vy[k] + double(vz[k]) * vz[k]);
         }
         if (pressure_) eos_.pressures(rho_, particles, press_);
         size_t h = 0;
         for (size_t k = 0; k < particles; ++k) {
             // KernelSums::add, as the gather path (mass stored as a float there too).
             const float* v = &vel[3 * size_t(particle_[k])];
-            const double m = mass_[k], volume = volume_[k], speed = speed_[k], rho = rho_[k];
+            const double volume = volume_[k], speed = speed_ ? speedOf_[k] : 0.0, rho = rho_[k];
             const double press = pressure_ ? double(press_[k]) : 0.0;
-            for (const size_t e = end_[k]; h < e; ++h) acc_[point_[h]].add(m, volume, w[h], v, speed, rho, press, pressure_);
+            for (const size_t e = end_[k]; h < e; ++h)
+                acc_[point_[h]].add(volume, w[h], v, speed, rho, press, speed_, pressure_);
         }
         hits_ = particles_ = 0;
     }
@@ -180,7 +181,7 @@ private:
     const EquationOfState eos_;
     const double r2_;
     const float massBound_, massFluid_;
-    const bool pressure_;
+    const bool pressure_, speed_;
     KernelSums* acc_;
     ParticleSlice slice_;  // of the particles buffered (indices into it)
     size_t hits_ = 0, particles_ = 0, used_ = 0, last_ = SIZE_MAX;  // last_: the last particle counted in used_ (in the part)
@@ -188,15 +189,16 @@ private:
     double d2_[kHits], w_[kHits];
     uint32_t particle_[kParticles], end_[kParticles];  // per particle with hits: index, end of its hits
     float mass_[kParticles], rho_[kParticles], press_[kParticles];
-    double speed_[kParticles], volume_[kParticles];
+    double speedOf_[kParticles], volume_[kParticles];
     float v_[3][kParticles];  // velocity components
 };
 
 template <class Kernel>
-size_t scatterSlices(const PartRootInfo& info, const PointBins& bins, const Kernel& kernel, double support, bool pressure,
+size_t scatterSlices(const PartRootInfo& info, const PointBins& bins, const Kernel& kernel, double support,
+                     const InterpolationSettings& set,
                      const ParticleFilter& filter, const CaseBlocks& blocks, size_t i0, size_t i1,
                      const SliceSource& slice, KernelSums* acc) {
-    RangeScatter scatter(info, bins, kernel, support, pressure, acc);
+    RangeScatter scatter(info, bins, kernel, support, set, acc);
     constexpr size_t step = ScatterInterpolator::kSliceParticles;
     for (size_t c0 = i0; c0 < i1; c0 += step)
         scatter.run(slice.positions(c0, std::min(i1, c0 + step)), slice.rest, filter, blocks);
@@ -204,10 +206,10 @@ size_t scatterSlices(const PartRootInfo& info, const PointBins& bins, const Kern
 }
 
 template <class... A> size_t scatterRangeOf(const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins,
-                                            bool pressure, A&&... rest) {
+                                            const InterpolationSettings& set, A&&... rest) {
     if (kernel.kind() == KernelKind::Wendland)
-        return scatterSlices(info, bins, kernel.wendland(), kernel.support(), pressure, std::forward<A>(rest)...);
-    return scatterSlices(info, bins, kernel.cubic(), kernel.support(), pressure, std::forward<A>(rest)...);
+        return scatterSlices(info, bins, kernel.wendland(), kernel.support(), set, std::forward<A>(rest)...);
+    return scatterSlices(info, bins, kernel.cubic(), kernel.support(), set, std::forward<A>(rest)...);
 }
 
 // One range's scatter, slice after slice, compiled twice: for x86-64-v3 (AVX2: the cells, boxes and kernels in
@@ -218,20 +220,22 @@ template <class... A> size_t scatterRangeOf(const SphKernel& kernel, const PartR
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define COAST_SCATTER_V3 1
 __attribute__((target("arch=x86-64-v3"), flatten)) size_t scatterRangeV3(
-    const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins, bool pressure, const ParticleFilter& filter,
+    const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins, const InterpolationSettings& set,
+    const ParticleFilter& filter,
     const CaseBlocks& blocks, size_t i0, size_t i1, const SliceSource& slice, KernelSums* acc) {
-    return scatterRangeOf(kernel, info, bins, pressure, filter, blocks, i0, i1, slice, acc);
+    return scatterRangeOf(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
 }
 #endif
 
 __attribute__((flatten)) size_t scatterRange(const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins,
-                                             bool pressure, const ParticleFilter& filter, const CaseBlocks& blocks,
+                                             const InterpolationSettings& set, const ParticleFilter& filter,
+                                             const CaseBlocks& blocks,
                                              size_t i0, size_t i1, const SliceSource& slice, KernelSums* acc) {
 #ifdef COAST_SCATTER_V3
     static const bool v3 = __builtin_cpu_supports("x86-64-v3");
-    if (v3) return scatterRangeV3(kernel, info, bins, pressure, filter, blocks, i0, i1, slice, acc);
+    if (v3) return scatterRangeV3(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
 #endif
-    return scatterRangeOf(kernel, info, bins, pressure, filter, blocks, i0, i1, slice, acc);
+    return scatterRangeOf(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
 }
 
 }  // namespace
@@ -319,7 +323,7 @@ void ScatterInterpolator::sumRanges(const PartRootInfo& info, size_t n, SlicePoo
         }
         if (pool && !buffers) buffers = std::make_unique<SliceBuffers>();
         usedOfRange_[size_t(r)] =
-            scatterRange(kernel_, info, bins_, set_.pressure, filter, blocks, i0, i1, source(buffers.get()), acc);
+            scatterRange(kernel_, info, bins_, set_, filter, blocks, i0, i1, source(buffers.get()), acc);
         if (pool) {  // back for the next range or part (after a read error they are freed, and the tool stops)
             const std::lock_guard<std::mutex> lock(pool->mutex);
             pool->spare.push_back(std::move(buffers));
@@ -337,7 +341,6 @@ void ScatterInterpolator::sumRanges(const PartRootInfo& info, size_t n, SlicePoo
                 KernelSums& s = sums_[q];
                 const KernelSums& a = acc[q];
                 s.kernelSum += a.kernelSum;
-                s.massSum += a.massSum;
                 for (int k = 0; k < 3; ++k) s.vel[k] += a.vel[k];
                 s.velMag += a.velMag;
                 s.rhop += a.rhop;

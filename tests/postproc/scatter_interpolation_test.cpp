@@ -52,7 +52,8 @@ std::vector<Point3> randomPoints(std::mt19937& g, int n, bool twoD) {
 
 // Every particle the filter keeps against every point: the sums by their definition, in particle order.
 std::vector<KernelSums> bruteForce(const PartSnapshot& s, const std::vector<Point3>& points, const SphKernel& k,
-                                   const ParticleFilter& filter, const CaseBlocks& blocks, bool pressure) {
+                                   const ParticleFilter& filter, const CaseBlocks& blocks, bool pressure,
+                                   bool speed = true) {
     const EquationOfState eos = EquationOfState::of(s.info);
     BlockLookup lookup(blocks);
     std::vector<KernelSums> out(points.size());
@@ -68,9 +69,8 @@ std::vector<KernelSums> bruteForce(const PartSnapshot& s, const std::vector<Poin
             const float* v = &s.vel[3 * j];
             KernelSums& a = out[q];
             a.kernelSum += vw;
-            a.massSum += m * w;
             for (int c = 0; c < 3; ++c) a.vel[c] += vw * v[c];
-            a.velMag += vw * std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+            if (speed) a.velMag += vw * std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
             a.rhop += vw * rho;
             if (pressure) a.press += vw * eos.pressure(s.rhop[j]);
             ++a.neighbours;
@@ -84,7 +84,6 @@ void expectSameSums(const KernelSums& a, const KernelSums& b, const std::string&
         EXPECT_NEAR(x, y, 1e-12 * (1 + std::abs(y))) << where << " " << what;
     };
     near(a.kernelSum, b.kernelSum, "kernel sum");
-    near(a.massSum, b.massSum, "mass sum");
     for (int c = 0; c < 3; ++c) near(a.vel[c], b.vel[c], "vel");
     near(a.velMag, b.velMag, "vel.m");
     near(a.rhop / 1000, b.rhop / 1000, "rhop");
@@ -93,7 +92,7 @@ void expectSameSums(const KernelSums& a, const KernelSums& b, const std::string&
 }
 
 bool sameBits(const KernelSums& a, const KernelSums& b) {
-    return a.kernelSum == b.kernelSum && a.massSum == b.massSum && a.vel == b.vel && a.velMag == b.velMag &&
+    return a.kernelSum == b.kernelSum && a.vel == b.vel && a.velMag == b.velMag &&
            a.rhop == b.rhop && a.press == b.press && a.neighbours == b.neighbours;
 }
 
@@ -116,6 +115,7 @@ struct Case {
     bool useDummy = true;
     double kcLimit = 0.5;
     bool box = false;  // particles inside [0.2, 0.8]³ only (the filter then decides per particle)
+    bool speed = true;
 };
 
 }  // namespace
@@ -128,6 +128,7 @@ TEST(ScatterInterpolator, MatchesAllPairsOnRandomParticles) {
          true, false, 0.12},
         {"2-D", true, KernelKind::Wendland, "-all,+fluid", true, true},
         {"all types in a box", false, KernelKind::Wendland, "+all", false, true, 0.5, true},
+        {"fluid, no speed (vel.m not asked for)", false, KernelKind::Wendland, "-all,+fluid", false, true, 0.5, false, false},
     };
     for (const Case& c : cases) {
         std::mt19937 g(42);
@@ -142,6 +143,7 @@ TEST(ScatterInterpolator, MatchesAllPairsOnRandomParticles) {
         InterpolationSettings set;
         set.twoD = c.twoD;
         set.pressure = c.pressure;
+        set.speed = c.speed;
         set.useDummy = c.useDummy;
         set.kcLimit = c.kcLimit;
         set.dummy = -7;
@@ -151,7 +153,7 @@ TEST(ScatterInterpolator, MatchesAllPairsOnRandomParticles) {
         std::vector<PointValues> values;
         scatter.measure(s, filter, blocks, values);
         ASSERT_EQ(values.size(), points.size());
-        const std::vector<KernelSums> truth = bruteForce(s, points, kernel, filter, blocks, c.pressure);
+        const std::vector<KernelSums> truth = bruteForce(s, points, kernel, filter, blocks, c.pressure, c.speed);
         int valid = 0, invalid = 0;
         for (size_t q = 0; q < points.size(); ++q) {
             const std::string where = std::string(c.name) + ", point " + std::to_string(q);

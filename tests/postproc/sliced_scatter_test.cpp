@@ -63,7 +63,6 @@ void expectSameSums(const ScatterInterpolator& a, const ScatterInterpolator& b) 
     for (size_t q = 0; q < a.sums().size(); ++q) {
         const KernelSums &x = a.sums()[q], &y = b.sums()[q];
         ASSERT_EQ(x.kernelSum, y.kernelSum) << q;
-        ASSERT_EQ(x.massSum, y.massSum) << q;
         ASSERT_EQ(x.vel, y.vel) << q;
         ASSERT_EQ(x.velMag, y.velMag) << q;
         ASSERT_EQ(x.rhop, y.rhop) << q;
