@@ -35,8 +35,9 @@ public:
     void run(const ParticleSlice& s, const std::function<void(size_t, size_t)>& rest, const ParticleFilter& filter,
              const CaseBlocks& blocks) {
         // A block of particles whose box meets no list is passed over whole: in a Part file's order neighbours
-        // follow each other, and most of a part lies far from a few gauges. Only the others' ids, velocities and
-        // densities are read, a run of such blocks at a time.
+        // follow each other, and most of a part lies far from a few gauges. Only the ids, velocities and
+        // densities from the first block a point may see to the last are read (three reads: one per run of such
+        // blocks took 7.6 reads a slice on the bench, and a system call costs ~1.5 µs on a virtual machine).
         const size_t nb = (s.count + kBlock - 1) / kBlock;
         bool seen[kSliceBlocks];
         for (size_t b = 0; b < nb; ++b) {
@@ -45,13 +46,12 @@ public:
             boxOf(&s.pos[3 * b * kBlock], m, lo, hi);
             seen[b] = lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2] && bins_.anyListIn(lo, hi);
         }
-        if (rest)
-            for (size_t b = 0; b < nb;) {
-                if (!seen[b]) { ++b; continue; }
-                const size_t first = b;
-                while (b < nb && seen[b]) ++b;
-                rest(first * kBlock, std::min(s.count, b * kBlock));
-            }
+        if (rest) {
+            size_t first = 0, last = nb;
+            while (first < nb && !seen[first]) ++first;
+            while (last > first && !seen[last - 1]) --last;
+            if (first < last) rest(first * kBlock, std::min(s.count, last * kBlock));
+        }
         slice_ = s;
         BlockLookup lookup(blocks);
         const float massBound = massBound_, massFluid = massFluid_;
