@@ -41,6 +41,9 @@ endif()
 add_test(NAME bench.gpu_call_scripts
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/gpu_call_scripts_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(bench.gpu_call_scripts PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The postproc benches' scripts refuse bad input before writing their gigabytes.
+add_test(NAME bench.postproc_bench_scripts
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/postproc_bench_scripts_test.sh ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(sphcore)
 add_subdirectory(gencase)
