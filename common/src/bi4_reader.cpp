@@ -26,7 +26,6 @@ public:
     ~FileSource() override { ::close(fd_); }
     uint64_t size() const override { return size_; }
     const std::string& name() const override { return path_; }
-    void willNeed() const override { ::posix_fadvise(fd_, 0, 0, POSIX_FADV_WILLNEED); }  // a hint: errors ignored
     void readAt(uint64_t offset, void* dst, size_t n) const override {
         auto* out = static_cast<char*>(dst);
         while (n > 0) {

@@ -197,7 +197,7 @@ int run(const ToolOptions& opt) {
             if (ip + 1 < parts.size())
                 openNext = [&, path = parts[ip + 1].path] {
                     nextPart.emplace(openPartFile(path));
-                    nextPart->file.willNeed();  // from disk while this part is summed, where it is not cached
+                    readAhead(path);  // from disk while this part is summed, where it is not cached
                 };
             scatterer.measure(*part, filter, blocks, values, openNext);
             used = scatterer.particlesUsed();

@@ -1,5 +1,8 @@
 #include "part_snapshot.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -41,6 +44,13 @@ void readSnapshot(const std::string& path, PartSnapshot& s) {
     p.file.readPos(std::span<double>(s.pos));
     p.file.readVel(s.vel);
     p.file.readRhop(s.rhop);
+}
+
+void readAhead(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    ::posix_fadvise(fd, 0, 0, POSIX_FADV_WILLNEED);
+    ::close(fd);
 }
 
 namespace {

@@ -35,6 +35,10 @@ OpenPartFile openPartFile(const std::string& path);
 // Reads a Part file into `s`, reusing its buffers (no reallocation once large enough).
 void readSnapshot(const std::string& path, PartSnapshot& s);
 
+// Asks the system to read a file ahead from disk, where it is not cached (POSIX_FADV_WILLNEED), while the tool
+// works on the part before it. A hint: a file that cannot be opened is left to its own read to report.
+void readAhead(const std::string& path);
+
 // Tait equation of state p = B((ρ/ρ0)^γ − 1), evaluated in double as the reference tools do.
 struct EquationOfState {
     double b = 0, rhop0 = 1000, gamma = 7;

@@ -45,4 +45,5 @@ TEST(PartPrefetcher, AReadErrorSurfacesAtItsPart) {
     PartPrefetcher reader(parts);
     EXPECT_EQ(reader.next().pos[0], 0.0);
     EXPECT_THROW(reader.next(), FormatError);
+    EXPECT_NO_THROW(readAhead((dir / "absent.bi4").string()));  // a hint: the part's own read reports it
 }

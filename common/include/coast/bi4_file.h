@@ -17,7 +17,6 @@ public:
     virtual uint64_t size() const = 0;
     virtual void readAt(uint64_t offset, void* dst, size_t n) const = 0;  // caller has checked bounds
     virtual const std::string& name() const = 0;
-    virtual void willNeed() const {}
 };
 std::shared_ptr<ByteSource> openFileSource(const std::string& path);
 std::shared_ptr<ByteSource> memorySource(std::vector<uint8_t> bytes, std::string name = "<memory>");
@@ -52,8 +51,6 @@ public:
     void readArray(const Array& a, void* dst, uint64_t dstBytes) const;
     // Reads `bytes` bytes of the array's data from byte `offset` of it (a slice of its elements).
     void readArrayBytes(const Array& a, uint64_t offset, void* dst, uint64_t bytes) const;
-    // Tells the system the whole file will be read soon (a read-ahead from disk when it is not cached).
-    void willNeed() const { src_->willNeed(); }
     template <class T> std::vector<T> readArray(const Array& a) const {
         std::vector<T> v(a.dataSize() / sizeof(T));
         readArray(a, v.data(), v.size() * sizeof(T));

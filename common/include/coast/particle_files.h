@@ -72,8 +72,6 @@ public:
     void readPos(std::span<float> xyz) const;                     // Posd (double) is narrowed
     void readVel(std::span<float> xyz, size_t first = 0) const;
     void readRhop(std::span<float> out, size_t first = 0) const;
-    // The whole file will be read soon: read ahead from disk where it is not cached.
-    void willNeed() const { reader_.willNeed(); }
 
 private:
     explicit PartDataFile(bi4::Reader r);
