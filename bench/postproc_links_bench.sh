@@ -13,60 +13,23 @@
 # OUTDIR per run (removed after it); each run starts after a sync, so no run pays for the one before.
 set -euo pipefail
 
-usage() { echo "usage: $0 measuretool|partvtk OUTDIR [ROUNDS] [OTHER_BINARY]" >&2; exit 2; }
-[[ $# -ge 2 && $# -le 4 ]] || usage
-[[ $1 == measuretool || $1 == partvtk ]] || usage
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
-BUILD=${COAST_BUILD_DIR:-$ROOT/build}
-TOOL=$1
-OUT=$2
-ROUNDS=${3:-3}
-OTHER=${4:-}
-GEN=$BUILD/tests/postproc/coast_postproc_bench_data
-THIS=$BUILD/postproc/$TOOL
-for b in "$GEN" "$THIS" ${OTHER:+"$OTHER"}; do
-    [[ -x $b ]] || { echo "$0: $b not built" >&2; exit 1; }
-done
-NP=2000000
-mkdir -p "$OUT"
-OUT=$(cd "$OUT" && pwd)
-DATA=$OUT/data LINKS=$OUT/links
-STAMP="10 parts x $NP particles"
-if [[ ! -f $DATA/.bench_stamp || $(cat "$DATA/.bench_stamp") != "$STAMP" ]]; then
-    rm -rf "$DATA"
-    "$GEN" gen "$DATA" 10 "$NP"
-    echo "$STAMP" > "$DATA/.bench_stamp"
-fi
+source "$(dirname "$0")/postproc_bench_common.sh"
+pb_args 3 "$@"
+pb_data 10
+LINKS=$OUT/links
 rm -rf "$LINKS"
 mkdir -p "$LINKS"
 ln -s ../data/Part_Head.ibi4 "$LINKS/Part_Head.ibi4"
 for ((i = 0; i < 100; i++)); do
     ln -s "../data/$(printf 'Part_%04d.bi4' $((i % 10)))" "$LINKS/$(printf 'Part_%04d.bi4' "$i")"
 done
-# The bench's grid of 5,000 points over the middle 80% of the tank (as postproc_bench.sh).
-POINTS=$(awk -v np="$NP" 'BEGIN { L = exp(log(np) / 3) * 0.01;
-    printf "ptls[x=%g:%g:25,y=%g:%g:20,z=%g:%g:10]", 0.1 * L, 0.8 * L / 25, 0.1 * L, 0.8 * L / 20, 0.1 * L, 0.8 * L / 10 }')
-
-now() { date +%s.%N; }
 keep() {  # the first 10 .vtk of this build's run, to compare with the other's; the rest removed (9 GB)
     rm -rf "$OUT/kept"
     mkdir -p "$OUT/kept"
     for ((i = 0; i < 10; i++)); do mv "$1/$(printf 'PartAll_%04d.vtk' "$i")" "$OUT/kept/"; done
     rm -rf "$1"
 }
-tool() {  # binary outdir: seconds
-    rm -rf "$2"
-    sync
-    local t0 t1
-    t0=$(now)
-    if [[ $TOOL == measuretool ]]; then
-        "$1" -dirdata "$LINKS" "-pointsdef:$POINTS" -savecsv "$2/P" -quiet
-    else
-        "$1" -dirdata "$LINKS" -savevtk "$2/PartAll" -savexml:0 -quiet
-    fi
-    t1=$(now)
-    awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }'
-}
+tool() { pb_tool "$1" "$2" "$LINKS"; }
 cat "$DATA"/Part_*.bi4 > /dev/null
 what="measuretool, 5,000 points"
 [[ $TOOL == partvtk ]] && what="partvtk, legacy .vtk only"

@@ -11,52 +11,15 @@
 # partvtk writes 9 GB into OUTDIR per run (removed after it, and synced before the next step).
 set -euo pipefail
 
-usage() { echo "usage: $0 measuretool|partvtk OUTDIR [ROUNDS] [OTHER_BINARY]" >&2; exit 2; }
-[[ $# -ge 2 && $# -le 4 ]] || usage
-[[ $1 == measuretool || $1 == partvtk ]] || usage
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
-BUILD=${COAST_BUILD_DIR:-$ROOT/build}
-TOOL=$1
-OUT=$2
-ROUNDS=${3:-2}
-OTHER=${4:-}
-GEN=$BUILD/tests/postproc/coast_postproc_bench_data
-THIS=$BUILD/postproc/$TOOL
-for b in "$GEN" "$THIS" ${OTHER:+"$OTHER"}; do
-    [[ -x $b ]] || { echo "$0: $b not built" >&2; exit 1; }
-done
-NP=2000000
-mkdir -p "$OUT"
-OUT=$(cd "$OUT" && pwd)
-DATA=$OUT/data
-STAMP="100 parts x $NP particles"
-if [[ ! -f $DATA/.bench_stamp || $(cat "$DATA/.bench_stamp") != "$STAMP" ]]; then
-    rm -rf "$DATA"
-    "$GEN" gen "$DATA" 100 "$NP"
-    echo "$STAMP" > "$DATA/.bench_stamp"
-fi
-POINTS=$(awk -v np="$NP" 'BEGIN { L = exp(log(np) / 3) * 0.01;
-    printf "ptls[x=%g:%g:25,y=%g:%g:20,z=%g:%g:10]", 0.1 * L, 0.8 * L / 25, 0.1 * L, 0.8 * L / 20, 0.1 * L, 0.8 * L / 10 }')
+source "$(dirname "$0")/postproc_bench_common.sh"
+pb_args 2 "$@"
+pb_data 100
 
 canDrop=no
 if [[ -w /proc/sys/vm/drop_caches ]]; then canDrop=yes; fi
 drop() { sync; echo 3 > /proc/sys/vm/drop_caches; }
-now() { date +%s.%N; }
-secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
-readTime() { local t0; t0=$(now); "$GEN" read "$DATA" > /dev/null 2>&1; secs "$t0" "$(now)"; }
-tool() {  # binary outdir: seconds
-    rm -rf "$2"
-    sync
-    local t0 t1
-    t0=$(now)
-    if [[ $TOOL == measuretool ]]; then
-        "$1" -dirdata "$DATA" "-pointsdef:$POINTS" -savecsv "$2/P" -quiet
-    else
-        "$1" -dirdata "$DATA" -savevtk "$2/PartAll" -savexml:0 -quiet
-    fi
-    t1=$(now)
-    secs "$t0" "$t1"
-}
+readTime() { local t0; t0=$(pb_now); "$GEN" read "$DATA" > /dev/null 2>&1; pb_secs "$t0" "$(pb_now)"; }
+tool() { pb_tool "$1" "$2" "$DATA"; }
 clean() { [[ $TOOL == partvtk ]] && rm -rf "$1"; return 0; }
 what="measuretool, 5,000 points"
 [[ $TOOL == partvtk ]] && what="partvtk, legacy .vtk only"
