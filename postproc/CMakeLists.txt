@@ -40,8 +40,10 @@ add_library(coast_postproc STATIC
   lib/isosurface_tool.cpp
 )
 # The scatter's kernel loop is a vector loop only where sqrt needs no errno and the kernel's select may be
-# evaluated on both sides; neither changes a result's bits.
-set_source_files_properties(lib/scatter_interpolator.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+# evaluated on both sides; neither changes a result's bits. No fused multiply-add either, so that its x86-64-v3
+# and baseline loops give the same bits.
+set_source_files_properties(lib/scatter_interpolator.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 # The kernel formulas are the solver's (header-only sphcore/physics).
 target_include_directories(coast_postproc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib ${PROJECT_SOURCE_DIR}/sphcore)
 target_link_libraries(coast_postproc PUBLIC coast_common PRIVATE ${VTK_LIBRARIES} Eigen3::Eigen OpenMP::OpenMP_CXX)

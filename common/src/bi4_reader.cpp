@@ -320,8 +320,8 @@ void Reader::readArray(const Array& a, void* dst, uint64_t dstBytes) const {
 void Reader::readArrayBytes(const Array& a, uint64_t offset, void* dst, uint64_t bytes) const {
     const uint64_t size = a.loaded() ? a.dataSize() : a.fileDataSize;
     if (offset > size || bytes > size - offset)
-        throw UsageError("readArrayBytes: bytes " + std::to_string(offset) + "+" + std::to_string(bytes) + " beyond array '" +
-                         a.name + "' of " + std::to_string(size) + " bytes");
+        throw UsageError("readArrayBytes: bytes " + std::to_string(offset) + "+" + std::to_string(bytes) +
+                         " beyond array '" + a.name + "' of " + std::to_string(size) + " bytes");
     if (bytes == 0) return;
     if (a.loaded()) return void(std::memcpy(dst, a.bytes().data() + offset, bytes));
     if (a.fileOffset < 0) throw UsageError("readArrayBytes: array '" + a.name + "' has no data in " + src_->name());

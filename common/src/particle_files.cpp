@@ -206,7 +206,8 @@ template <class T> static void readInto(const bi4::Reader& r, const Array& a, st
 
 // Elements first·per … of a (per elements a particle), the whole array through readArray (its size checked).
 template <class T>
-static void readSlice(const bi4::Reader& r, const Array& a, std::span<T> out, size_t first, size_t per, uint32_t count) {
+static void readSlice(const bi4::Reader& r, const Array& a, std::span<T> out, size_t first, size_t per,
+                      uint32_t count) {
     if (first == 0 && out.size() == size_t(count) * per) return readInto(r, a, out);
     if (out.size() % per != 0 || first > count || out.size() / per > count - first)
         throw UsageError("PartDataFile: particles " + std::to_string(first) + "+" + std::to_string(out.size() / per) +

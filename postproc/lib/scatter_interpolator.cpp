@@ -15,8 +15,6 @@ namespace coast::post {
 
 namespace {
 
-// The slice of particles [c0, c1) of a range.
-
 // One range of particles scattered into its own sums, slice after slice, in steps through small buffers: the
 // pairs (particle, point) within the support, listed without a branch per candidate (a loop over each particle's
 // hits mispredicted its count about once a particle); then the kernel of every pair, in a loop the compiler
@@ -184,7 +182,8 @@ private:
     const bool pressure_, speed_;
     KernelSums* acc_;
     ParticleSlice slice_;  // of the particles buffered (indices into it)
-    size_t hits_ = 0, particles_ = 0, used_ = 0, last_ = SIZE_MAX;  // last_: the last particle counted in used_ (in the part)
+    size_t hits_ = 0, particles_ = 0, used_ = 0;
+    size_t last_ = SIZE_MAX;  // the last particle counted in used_, as an index in the part
     uint32_t point_[kHits];  // per hit
     double d2_[kHits], w_[kHits];
     uint32_t particle_[kParticles], end_[kParticles];  // per particle with hits: index, end of its hits
@@ -195,9 +194,8 @@ private:
 
 template <class Kernel>
 size_t scatterSlices(const PartRootInfo& info, const PointBins& bins, const Kernel& kernel, double support,
-                     const InterpolationSettings& set,
-                     const ParticleFilter& filter, const CaseBlocks& blocks, size_t i0, size_t i1,
-                     const SliceSource& slice, KernelSums* acc) {
+                     const InterpolationSettings& set, const ParticleFilter& filter, const CaseBlocks& blocks,
+                     size_t i0, size_t i1, const SliceSource& slice, KernelSums* acc) {
     RangeScatter scatter(info, bins, kernel, support, set, acc);
     constexpr size_t step = ScatterInterpolator::kSliceParticles;
     for (size_t c0 = i0; c0 < i1; c0 += step)
@@ -221,16 +219,16 @@ template <class... A> size_t scatterRangeOf(const SphKernel& kernel, const PartR
 #define COAST_SCATTER_V3 1
 __attribute__((target("arch=x86-64-v3"), flatten)) size_t scatterRangeV3(
     const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins, const InterpolationSettings& set,
-    const ParticleFilter& filter,
-    const CaseBlocks& blocks, size_t i0, size_t i1, const SliceSource& slice, KernelSums* acc) {
+    const ParticleFilter& filter, const CaseBlocks& blocks, size_t i0, size_t i1, const SliceSource& slice,
+    KernelSums* acc) {
     return scatterRangeOf(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
 }
 #endif
 
 __attribute__((flatten)) size_t scatterRange(const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins,
                                              const InterpolationSettings& set, const ParticleFilter& filter,
-                                             const CaseBlocks& blocks,
-                                             size_t i0, size_t i1, const SliceSource& slice, KernelSums* acc) {
+                                             const CaseBlocks& blocks, size_t i0, size_t i1, const SliceSource& slice,
+                                             KernelSums* acc) {
 #ifdef COAST_SCATTER_V3
     static const bool v3 = __builtin_cpu_supports("x86-64-v3");
     if (v3) return scatterRangeV3(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
@@ -247,8 +245,8 @@ void ScatterInterpolator::setPoints(const std::vector<std::array<double, 3>>& po
 }
 
 int ScatterInterpolator::rangesFor(size_t particles) {
-    // Enough ranges that both threads stay busy around the read of the next part (one task of ~half a
-    // part's time), few enough that the ranges' sums (ranges × points) stay cheap to clear and add.
+    // Enough ranges that both threads stay busy to the end of a part (each range reads and sums its own
+    // particles), few enough that the ranges' sums (ranges × points) stay cheap to clear and add.
     constexpr size_t kParticlesPerRange = 131072;
     return static_cast<int>(std::clamp<size_t>(particles / kParticlesPerRange, 1, 16));
 }
@@ -274,7 +272,9 @@ void ScatterInterpolator::measure(const PartSnapshot& snap, const ParticleFilter
                                   std::vector<PointValues>& out, const std::function<void()>& alongside) {
     sumRanges(snap.info, snap.size(), nullptr, [&](SliceBuffers*) {
         return SliceSource{[&](size_t c0, size_t c1) {
-                               return ParticleSlice{c0, c1 - c0, &snap.idp[c0], &snap.pos[3 * c0], &snap.vel[3 * c0], &snap.rhop[c0]};
+                               const size_t m = c1 - c0;
+                               return ParticleSlice{c0, m, &snap.idp[c0], &snap.pos[3 * c0], &snap.vel[3 * c0],
+                                                    &snap.rhop[c0]};
                            },
                            {}};
     }, filter, blocks, out, alongside);
