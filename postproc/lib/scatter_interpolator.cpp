@@ -225,18 +225,26 @@ __attribute__((target("arch=x86-64-v3"), flatten)) size_t scatterRangeV3(
 }
 #endif
 
-__attribute__((flatten)) size_t scatterRange(const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins,
-                                             const InterpolationSettings& set, const ParticleFilter& filter,
-                                             const CaseBlocks& blocks, size_t i0, size_t i1, const SliceSource& slice,
-                                             KernelSums* acc) {
+__attribute__((flatten)) size_t scatterRange(bool wide, const SphKernel& kernel, const PartRootInfo& info,
+                                             const PointBins& bins, const InterpolationSettings& set,
+                                             const ParticleFilter& filter, const CaseBlocks& blocks, size_t i0,
+                                             size_t i1, const SliceSource& slice, KernelSums* acc) {
 #ifdef COAST_SCATTER_V3
     static const bool v3 = __builtin_cpu_supports("x86-64-v3");
-    if (v3) return scatterRangeV3(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
+    if (wide && v3) return scatterRangeV3(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
 #endif
     return scatterRangeOf(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
 }
 
 }  // namespace
+
+bool ScatterInterpolator::hasWideVectors() {
+#ifdef COAST_SCATTER_V3
+    return __builtin_cpu_supports("x86-64-v3");
+#else
+    return false;
+#endif
+}
 
 void ScatterInterpolator::setPoints(const std::vector<std::array<double, 3>>& points) {
     if (binned_ && points == bins_.points()) return;
@@ -323,7 +331,7 @@ void ScatterInterpolator::sumRanges(const PartRootInfo& info, size_t n, SlicePoo
         }
         if (pool && !buffers) buffers = std::make_unique<SliceBuffers>();
         usedOfRange_[size_t(r)] =
-            scatterRange(kernel_, info, bins_, set_, filter, blocks, i0, i1, source(buffers.get()), acc);
+            scatterRange(wide_, kernel_, info, bins_, set_, filter, blocks, i0, i1, source(buffers.get()), acc);
         if (pool) {  // back for the next range or part (after a read error they are freed, and the tool stops)
             const std::lock_guard<std::mutex> lock(pool->mutex);
             pool->spare.push_back(std::move(buffers));

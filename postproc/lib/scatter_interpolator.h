@@ -45,6 +45,10 @@ public:
 
     // Threads of a measure (default: parallelThreads()); the results are the same bits for any count.
     void setThreads(int threads) { threads_ = threads; }
+    // The loop for x86-64-v3 (AVX2) where the CPU has it (default), or the one for any x86-64: the same bits.
+    void setWideVectors(bool allowed) { wide_ = allowed; }
+    // Whether this CPU runs the x86-64-v3 loop when allowed.
+    static bool hasWideVectors();
 
     // Sums over the particles `filter` keeps, then the values at every point (out is resized). `alongside`,
     // when given, runs as one more task of the same threads, first (the read of the next part: the threads
@@ -79,6 +83,7 @@ private:
     PointBins bins_;
     bool binned_ = false;
     int threads_ = 0;  // 0: parallelThreads()
+    bool wide_ = true;
     std::vector<KernelSums> partial_;  // ranges × points
     std::vector<KernelSums> sums_;
     std::vector<size_t> usedOfRange_;

@@ -162,3 +162,29 @@ TEST(SlicedScatter, AFileCutShortUnderTheToolIsAReadError) {
     const CaseBlocks blocks = CaseBlocks::load(dir.string(), "", part.info);
     EXPECT_THROW(sc.measure(part, filter, blocks, out), FormatError);
 }
+
+TEST(SlicedScatter, TheX86_64V3LoopGivesTheBaselinesBits) {
+    if (!ScatterInterpolator::hasWideVectors()) GTEST_SKIP() << "this CPU has no x86-64-v3: only the baseline loop runs";
+    const fs::path dir = test::scratchDir("sliced_wide");
+    const std::string path = writeRandomPart(dir, 200000, false, 6);
+    const OpenPartFile part = openPartFile(path);
+    const CaseBlocks blocks = CaseBlocks::load(dir.string(), "", part.info);
+    ParticleFilter filter;
+    filter.setTypes("+all");
+    InterpolationSettings set;  // pressure and speed: every term
+    for (const KernelKind kind : {KernelKind::Wendland, KernelKind::CubicSpline}) {
+        const SphKernel kernel(kind, part.info.h, false);
+        std::mt19937 g(7);
+        std::uniform_real_distribution<double> u(-0.05, 1.05);
+        std::vector<Point3> points;
+        for (int i = 0; i < 2000; ++i) points.push_back({u(g), u(g), u(g)});
+        ScatterInterpolator wide(kernel, set), base(kernel, set);
+        base.setWideVectors(false);
+        wide.setPoints(points);
+        base.setPoints(points);
+        std::vector<PointValues> vw, vb;
+        wide.measure(part, filter, blocks, vw);
+        base.measure(part, filter, blocks, vb);
+        expectSameSums(wide, base);
+    }
+}
