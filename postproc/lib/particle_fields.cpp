@@ -42,9 +42,13 @@ void build(const PartSnapshot& s, const CaseBlocks& blocks, const std::vector<ui
            const std::vector<std::string>& vars, PointCloud& out, bool take) {
     const size_t n = keep.size();
     const uint32_t* kp = keep.data();
+    const bool all = n == s.size();  // keep is increasing, so then keep[j] == j: read in order, no gather
     resizeLarge(out.pos, 3 * n);
-    for (size_t j = 0; j < n; ++j)
-        for (int k = 0; k < 3; ++k) out.pos[3 * j + k] = static_cast<float>(s.pos[3 * size_t(kp[j]) + k]);
+    if (all)
+        for (size_t k = 0; k < 3 * n; ++k) out.pos[k] = static_cast<float>(s.pos[k]);
+    else
+        for (size_t j = 0; j < n; ++j)
+            for (int k = 0; k < 3; ++k) out.pos[3 * j + k] = static_cast<float>(s.pos[3 * size_t(kp[j]) + k]);
     out.fields.resize(vars.size());
     const EquationOfState eos = EquationOfState::of(s.info);
     BlockLookup lookup(blocks);
@@ -72,6 +76,10 @@ void build(const PartSnapshot& s, const CaseBlocks& blocks, const std::vector<ui
             for (size_t j = 0; j < n; ++j) d[j] = massOf(kp[j]);
         } else if (v == "press") {
             auto& d = fieldArray<float>(f, "Press", "Pa", 1, n);
+            if (all) {
+                eos.pressures(s.rhop.data(), n, d.data());
+                continue;
+            }
             constexpr size_t kBlock = 256;  // densities gathered a block at a time for the batch form
             float rho[kBlock];
             for (size_t j0 = 0; j0 < n; j0 += kBlock) {
@@ -84,7 +92,17 @@ void build(const PartSnapshot& s, const CaseBlocks& blocks, const std::vector<ui
             for (size_t j = 0; j < n; ++j) d[j] = massOf(kp[j]) / s.rhop[kp[j]];
         } else if (v == "type") {
             auto& d = fieldArray<uint8_t>(f, "Type", "", 1, n);
-            for (size_t j = 0; j < n; ++j) d[j] = static_cast<uint8_t>(lookup.typeOf(s.idp[kp[j]]));
+            // By runs of ids of one block (a Part file lists them in order): one lookup a run.
+            uint32_t first = 0, count = 0;
+            uint8_t type = 0;
+            for (size_t j = 0; j < n; ++j) {
+                const uint32_t id = s.idp[kp[j]];
+                if (!(id - first < count)) {
+                    lookup.runOf(id, first, count);
+                    type = static_cast<uint8_t>(lookup.typeOf(id));
+                }
+                d[j] = type;
+            }
         } else if (v == "mk") {
             auto& d = fieldArray<uint16_t>(f, "Mk", "", 1, n);
             for (size_t j = 0; j < n; ++j) d[j] = static_cast<uint16_t>(lookup.mkOf(s.idp[kp[j]]));

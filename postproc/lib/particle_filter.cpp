@@ -1,5 +1,7 @@
 #include "particle_filter.h"
 
+#include <numeric>
+
 #include <algorithm>
 
 #include "large_buffer.h"
@@ -40,6 +42,11 @@ void ParticleFilter::select(const PartSnapshot& s, const CaseBlocks& blocks, std
     keep.clear();
     const size_t n = s.size();
     reserveLarge(keep, n);
+    if (keepsEverything()) {
+        keep.resize(n);
+        std::iota(keep.begin(), keep.end(), 0u);
+        return;
+    }
     BlockLookup lookup(blocks);
     for (size_t i = 0; i < n; ++i) {
         if (!keeps(lookup, s.idp[i], &s.pos[3 * i])) continue;

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <set>
@@ -22,6 +23,10 @@ public:
     bool usesMk() const { return mks_.has_value(); }
     // Without a box the decision depends on the type and mk alone: the same for every id of a block.
     bool decidesByBlock() const { return !hasBox_; }
+    // Every particle of every type kept (partvtk's default): select() lists them without asking about any.
+    bool keepsEverything() const {
+        return !hasBox_ && !mks_ && std::all_of(types_.begin(), types_.end(), [](bool t) { return t; });
+    }
 
     // Indices into the snapshot of the particles kept, in file order.
     void select(const PartSnapshot& s, const CaseBlocks& blocks, std::vector<uint32_t>& keep) const;
