@@ -26,6 +26,29 @@ template <class T> T byteSwapped(T v) {
     return r;
 }
 
+// n elements of src byte-swapped into dst (any alignment).
+template <class T> inline void swapInto(const T* src, size_t n, char* dst) {
+    for (size_t i = 0; i < n; ++i) {
+        const T v = byteSwapped<T>(src[i]);
+        std::memcpy(dst + i * sizeof(T), &v, sizeof(T));
+    }
+}
+
+// The same loop for x86-64-v3, where one AVX2 shuffle swaps 8 floats (a part's 90 MB cost 12 ms a part on one
+// core in the baseline loop); the bytes are the same, chosen by the CPU.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+template <class T> __attribute__((target("arch=x86-64-v3"), flatten)) void swapIntoWide(const T* src, size_t n, char* dst) {
+    swapInto(src, n, dst);
+}
+template <class T> void swapArray(const T* src, size_t n, char* dst) {
+    static const bool wide = __builtin_cpu_supports("x86-64-v3");
+    if (wide) swapIntoWide(src, n, dst);
+    else swapInto(src, n, dst);
+}
+#else
+template <class T> void swapArray(const T* src, size_t n, char* dst) { swapInto(src, n, dst); }
+#endif
+
 const char* vtkTypeName(const FieldData& d) {
     switch (d.index()) {
         case 0: return "float";
@@ -40,7 +63,7 @@ const char* vtkTypeName(const FieldData& d) {
 struct StringSink {
     std::string& out;
     void text(const std::string& s) { out += s; }
-    template <class T, class Make> void bigEndian(size_t n, Make&& make) {
+    template <class T, class Make> void bigEndian(size_t n, Make&& make, const T* = nullptr) {
         const size_t at = out.size();
         out.resize(at + n * sizeof(T));
         for (size_t i = 0; i < n; ++i) {
@@ -56,14 +79,18 @@ struct FileSink {
     StagedFileWriter& out;
 
     void text(const std::string& s) { out.put(s.data(), s.size()); }
-    template <class T, class Make> void bigEndian(size_t n, Make&& make) {
+    template <class T, class Make> void bigEndian(size_t n, Make&& make, const T* whole = nullptr) {
         for (size_t at = 0; at < n;) {
             size_t available;
             char* p = out.room(available);  // not aligned to T after the text lines
             const size_t m = std::min(available / sizeof(T), n - at);
-            for (size_t i = 0; i < m; ++i) {
-                const T v = byteSwapped<T>(make(at + i));
-                std::memcpy(p + i * sizeof(T), &v, sizeof(T));
+            if (whole) {
+                swapArray(whole + at, m, p);  // an array: in vectors
+            } else {
+                for (size_t i = 0; i < m; ++i) {
+                    const T v = byteSwapped<T>(make(at + i));
+                    std::memcpy(p + i * sizeof(T), &v, sizeof(T));
+                }
             }
             out.advance(m * sizeof(T));
             at += m;
@@ -77,7 +104,7 @@ struct FileSink {
 
 template <class Sink, class T> void array(Sink& s, const std::vector<T>& v) {
     const T* p = v.data();
-    s.template bigEndian<T>(v.size(), [p](size_t i) { return p[i]; });
+    s.template bigEndian<T>(v.size(), [p](size_t i) { return p[i]; }, p);
 }
 
 // The one layout of the file, whatever the bytes go to.
