@@ -57,6 +57,15 @@ std::string writeRandomPart(const fs::path& dir, uint32_t n, bool posDouble, uin
     return path;
 }
 
+// n random points in and around [0, 1]³.
+std::vector<Point3> randomPoints(int n, uint32_t seed) {
+    std::mt19937 g(seed);
+    std::uniform_real_distribution<double> u(-0.05, 1.05);
+    std::vector<Point3> points;
+    for (int i = 0; i < n; ++i) points.push_back({u(g), u(g), u(g)});
+    return points;
+}
+
 void expectSameSums(const ScatterInterpolator& a, const ScatterInterpolator& b) {
     ASSERT_EQ(a.sums().size(), b.sums().size());
     size_t pairs = 0;
@@ -131,10 +140,7 @@ TEST(SlicedScatter, TheSnapshotsSumsBitForBit) {
         InterpolationSettings set;
         set.pressure = true;
         const SphKernel kernel(KernelKind::Wendland, s.info.h, false);
-        std::mt19937 g(4);
-        std::uniform_real_distribution<double> u(-0.05, 1.05);
-        std::vector<Point3> points;
-        for (int i = 0; i < 3000; ++i) points.push_back({u(g), u(g), u(g)});
+        const std::vector<Point3> points = randomPoints(3000, 4);
         ScatterInterpolator a(kernel, set), b(kernel, set);
         a.setPoints(points);
         b.setPoints(points);
@@ -174,10 +180,7 @@ TEST(SlicedScatter, TheX86_64V3LoopGivesTheBaselinesBits) {
     InterpolationSettings set;  // pressure and speed: every term
     for (const KernelKind kind : {KernelKind::Wendland, KernelKind::CubicSpline}) {
         const SphKernel kernel(kind, part.info.h, false);
-        std::mt19937 g(7);
-        std::uniform_real_distribution<double> u(-0.05, 1.05);
-        std::vector<Point3> points;
-        for (int i = 0; i < 2000; ++i) points.push_back({u(g), u(g), u(g)});
+        const std::vector<Point3> points = randomPoints(2000, 7);
         ScatterInterpolator wide(kernel, set), base(kernel, set);
         base.setWideVectors(false);
         wide.setPoints(points);
