@@ -7,6 +7,7 @@
 
 #include "coast/atomic_file.h"
 #include "coast/staged_file_writer.h"
+#include "coast/x86_64_v3.h"
 
 namespace coast {
 
@@ -36,18 +37,15 @@ template <class T> inline void swapInto(const T* src, size_t n, char* dst) {
 
 // The same loop for x86-64-v3, where one AVX2 shuffle swaps 8 floats (a part's 90 MB cost 12 ms a part on one
 // core in the baseline loop); the bytes are the same, chosen by the CPU.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-template <class T> __attribute__((target("arch=x86-64-v3"), flatten)) void swapIntoWide(const T* src, size_t n, char* dst) {
+#ifdef COAST_X86_64_V3
+template <class T> COAST_X86_64_V3_COPY void swapIntoWide(const T* src, size_t n, char* dst) { swapInto(src, n, dst); }
+#endif
+template <class T> void swapArray(const T* src, size_t n, char* dst) {
+#ifdef COAST_X86_64_V3
+    if (hasX86_64V3()) return swapIntoWide(src, n, dst);
+#endif
     swapInto(src, n, dst);
 }
-template <class T> void swapArray(const T* src, size_t n, char* dst) {
-    static const bool wide = __builtin_cpu_supports("x86-64-v3");
-    if (wide) swapIntoWide(src, n, dst);
-    else swapInto(src, n, dst);
-}
-#else
-template <class T> void swapArray(const T* src, size_t n, char* dst) { swapInto(src, n, dst); }
-#endif
 
 const char* vtkTypeName(const FieldData& d) {
     switch (d.index()) {

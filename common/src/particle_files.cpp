@@ -204,11 +204,10 @@ template <class T> static void readInto(const bi4::Reader& r, const Array& a, st
     r.readArray(a, out.data(), out.size_bytes());
 }
 
-// Elements first·per … of a (per elements a particle), the whole array through readArray (its size checked).
+// Elements first·per … of a (per elements a particle).
 template <class T>
 static void readSlice(const bi4::Reader& r, const Array& a, std::span<T> out, size_t first, size_t per,
                       uint32_t count) {
-    if (first == 0 && out.size() == size_t(count) * per) return readInto(r, a, out);
     if (out.size() % per != 0 || first > count || out.size() / per > count - first)
         throw UsageError("PartDataFile: particles " + std::to_string(first) + "+" + std::to_string(out.size() / per) +
                          " beyond the " + std::to_string(count) + " of '" + a.name + "'");

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <utility>
 
+#include "coast/x86_64_v3.h"
 #include "large_buffer.h"
 #include "parallel_tasks.h"
 
@@ -210,17 +211,15 @@ template <class... A> size_t scatterRangeOf(const SphKernel& kernel, const PartR
     return scatterSlices(info, bins, kernel.cubic(), kernel.support(), set, std::forward<A>(rest)...);
 }
 
-// One range's scatter, slice after slice, compiled twice: for x86-64-v3 (AVX2: the cells, boxes and kernels in
-// vectors twice as wide; 10% less time on the bench's part) and for any x86-64, chosen by the CPU. Everything they
-// call is inlined into each (flatten), and neither contracts a multiply and an add into one (-ffp-contract=off for
-// this file): both give the same bits. (Not target_clones: GCC 12 takes its dispatcher for a function that cannot
-// throw, and a read error thrown through it called std::terminate.) Returns the particles that entered some sum.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define COAST_SCATTER_V3 1
-__attribute__((target("arch=x86-64-v3"), flatten)) size_t scatterRangeV3(
-    const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins, const InterpolationSettings& set,
-    const ParticleFilter& filter, const CaseBlocks& blocks, size_t i0, size_t i1, const SliceSource& slice,
-    KernelSums* acc) {
+// One range's scatter, slice after slice, compiled twice (coast/x86_64_v3.h): for x86-64-v3 (AVX2: the cells,
+// boxes and kernels in vectors twice as wide; 10% less time on the bench's part) and for any x86-64. Neither
+// contracts a multiply and an add into one (-ffp-contract=off for this file): both give the same bits. Returns
+// the particles that entered some sum.
+#ifdef COAST_X86_64_V3
+COAST_X86_64_V3_COPY size_t scatterRangeV3(const SphKernel& kernel, const PartRootInfo& info, const PointBins& bins,
+                                           const InterpolationSettings& set, const ParticleFilter& filter,
+                                           const CaseBlocks& blocks, size_t i0, size_t i1, const SliceSource& slice,
+                                           KernelSums* acc) {
     return scatterRangeOf(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
 }
 #endif
@@ -229,22 +228,15 @@ __attribute__((flatten)) size_t scatterRange(bool wide, const SphKernel& kernel,
                                              const PointBins& bins, const InterpolationSettings& set,
                                              const ParticleFilter& filter, const CaseBlocks& blocks, size_t i0,
                                              size_t i1, const SliceSource& slice, KernelSums* acc) {
-#ifdef COAST_SCATTER_V3
-    static const bool v3 = __builtin_cpu_supports("x86-64-v3");
-    if (wide && v3) return scatterRangeV3(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
+#ifdef COAST_X86_64_V3
+    if (wide && hasX86_64V3()) return scatterRangeV3(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
 #endif
     return scatterRangeOf(kernel, info, bins, set, filter, blocks, i0, i1, slice, acc);
 }
 
 }  // namespace
 
-bool ScatterInterpolator::hasWideVectors() {
-#ifdef COAST_SCATTER_V3
-    return __builtin_cpu_supports("x86-64-v3");
-#else
-    return false;
-#endif
-}
+bool ScatterInterpolator::hasWideVectors() { return hasX86_64V3(); }
 
 void ScatterInterpolator::setPoints(const std::vector<std::array<double, 3>>& points) {
     if (binned_ && points == bins_.points()) return;
