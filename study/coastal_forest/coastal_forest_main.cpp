@@ -210,7 +210,8 @@ int run(const post::ToolOptions& o) {
         auto worker = [&](int id) {
             for (size_t i; (i = next++) < jobs.size();) {
                 const auto& jb = jobs[i];
-                if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > startUntil) {
+                const bool doneBefore = fs::exists(fs::path(runDir(so, jb.f, jb.dp)) / "result.csv");
+                if (!doneBefore && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > startUntil) {
                     results[i].formation = jb.f, results[i].dp = jb.dp, results[i].status = "not started";
                     results[i].message = "-startuntil passed before it could start: run again to do it";
                     continue;
@@ -244,25 +245,30 @@ int run(const post::ToolOptions& o) {
         for (auto& t : pool) t.join();
     } else {
         for (size_t i = 0; i < jobs.size(); ++i) {
-            const fs::path rf = fs::path(runDir(so, jobs[i].f, jobs[i].dp)) / "result.csv";
-            const fs::path uf = fs::path(runDir(so, jobs[i].f, jobs[i].dp)) / "unstable.txt";
-            if (fs::exists(rf)) {
-                results[i] = loadRunResult(rf.string());
-                if (std::isnan(results[i].runUpSensMin4dp))  // a result written before this range was recorded
-                    readSensitivity((rf.parent_path() / "post" / "runup_Sensitivity.csv").string(), kStillDepth, jobs[i].dp, results[i]);
-            }
-            else {
-                results[i].formation = jobs[i].f, results[i].dp = jobs[i].dp;
-                results[i].status = fs::exists(uf) ? "unstable" : "missing";
-            }
+            results[i].formation = jobs[i].f, results[i].dp = jobs[i].dp, results[i].status = "missing";
+            if (fs::exists(fs::path(runDir(so, jobs[i].f, jobs[i].dp)) / "unstable.txt")) results[i].status = "unstable";
         }
     }
+    // What this call ran or found, with every other finished run of the folder: the sweep at one dp and the
+    // resolution study at others end in one summary.
+    std::vector<std::string> strays;
+    std::vector<RunResult> table = finishedRuns(so.outDir, &strays);
+    for (const auto& s : strays) say("note: " + s + " names no run of the study: left out of the tables");
+    for (auto& r : results) {
+        auto same = [&](const RunResult& t) { return t.formation.name() == r.formation.name() && t.dp == r.dp; };
+        auto it = std::find_if(table.begin(), table.end(), same);
+        if (it == table.end()) table.push_back(r);
+        else if (r.status != "missing") *it = r;  // this call's own account (its message) of a run it touched
+        if (r.status == "missing" && it != table.end()) r = *it;
+    }
+    sortRuns(table);
     int bad = 0;
     for (const auto& r : results) bad += r.status != "done";
     if (!o.has("nosummary")) {
-        writeSummaryCsv((fs::path(so.outDir) / "summary.csv").string(), results);
-        if (dps.size() > 1) writeResolutionCsv((fs::path(so.outDir) / "resolution.csv").string(), results);
-        writeStudyPlots(so.outDir, results, [&](const RunResult& r) { return runDir(so, r.formation, r.dp); });
+        writeSummaryCsv((fs::path(so.outDir) / "summary.csv").string(), table);
+        if (writeResolutionCsv((fs::path(so.outDir) / "resolution.csv").string(), table))
+            writeResolutionPlot((fs::path(so.outDir) / "resolution.png").string(), table);
+        writeStudyPlots(so.outDir, table, [&](const RunResult& r) { return runDir(so, r.formation, r.dp); });
     }
     // The summary at the end: one line per run.
     say("run          dp      status    R [m]   R held  X [m]   steps     solver [s]  in trees  below bed");

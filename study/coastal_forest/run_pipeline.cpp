@@ -108,6 +108,53 @@ std::string runDir(const StudyOptions& o, const Formation& f, double dp) {
     return (fs::path(o.outDir) / "runs" / (f.name() + "_dp" + fmt(dp))).string();
 }
 
+void sortRuns(std::vector<RunResult>& runs) {
+    const std::vector<Formation> paper = paperFormations();
+    auto order = [&](const RunResult& r) {
+        for (size_t i = 0; i < paper.size(); ++i)
+            if (paper[i].name() == r.formation.name()) return i;
+        return paper.size();
+    };
+    std::stable_sort(runs.begin(), runs.end(), [&](const RunResult& a, const RunResult& b) {
+        return a.dp != b.dp ? a.dp > b.dp : order(a) < order(b);
+    });
+}
+
+std::vector<RunResult> finishedRuns(const std::string& outDir, std::vector<std::string>* skipped) {
+    std::vector<RunResult> out;
+    const fs::path runs = fs::path(outDir) / "runs";
+    if (!fs::is_directory(runs)) return out;
+    const std::vector<Formation> paper = paperFormations();
+    for (const auto& e : fs::directory_iterator(runs)) {
+        if (!e.is_directory()) continue;
+        const std::string n = e.path().filename().string();
+        const size_t at = n.rfind("_dp");
+        const Formation* f = nullptr;
+        if (at != std::string::npos)
+            for (const auto& p : paper)
+                if (p.name() == n.substr(0, at)) f = &p;
+        char* end = nullptr;
+        const double dp = f ? std::strtod(n.c_str() + at + 3, &end) : 0;
+        if (!f || !(dp > 0) || *end != '\0' || fmt(dp) != n.substr(at + 3)) {
+            if (skipped) skipped->push_back(e.path().string());
+            continue;
+        }
+        RunResult r;
+        if (fs::exists(e.path() / "result.csv")) {
+            r = loadRunResult((e.path() / "result.csv").string());
+            if (std::isnan(r.runUpSensMin4dp))  // a result written before this range was recorded
+                readSensitivity((e.path() / "post" / "runup_Sensitivity.csv").string(), kStillDepth, dp, r);
+        } else if (fs::exists(e.path() / "unstable.txt")) {
+            r.formation = *f, r.dp = dp, r.status = "unstable";
+        } else {
+            continue;  // begun and not finished: no row until it is
+        }
+        out.push_back(r);
+    }
+    sortRuns(out);
+    return out;
+}
+
 RunResult runOne(const StudyOptions& o, const Formation& f, double dp, int gpuId,
                  const std::function<void(const std::string&)>& log) {
     const fs::path dir = runDir(o, f, dp);

@@ -2,6 +2,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "run_result.h"
 
@@ -30,6 +31,15 @@ void readSensitivity(const std::string& csv, double shoreZ, double dp, RunResult
 // Runs (or resumes, or skips when done) one run of the study: gencase, sphcore (restarted from its last
 // Part when an earlier run was killed), then runup, measuretool at the case's velocity gauges and the
 // penetration count. gpuId < 0 runs on the CPU. log receives one line per stage.
+// Orders runs by dp (coarse first), then as the paper lists the formations.
+void sortRuns(std::vector<RunResult>& runs);
+
+// Every finished (or unstable) run under <out>/runs/ whose folder names a run of the study, sorted by dp (coarse
+// first) and then in the paper's order: the tables cover the whole results folder, so that the sweep at one dp
+// and the resolution study at others, run by separate commands, end in one summary. Folders that name no run of
+// the study are passed to skipped.
+std::vector<RunResult> finishedRuns(const std::string& outDir, std::vector<std::string>* skipped = nullptr);
+
 RunResult runOne(const StudyOptions& o, const Formation& f, double dp, int gpuId,
                  const std::function<void(const std::string&)>& log);
 

@@ -1,5 +1,6 @@
 #include "study_summary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -107,22 +108,56 @@ void writeSummaryCsv(const std::string& path, const std::vector<RunResult>& runs
     writeFileAtomic(path, s);
 }
 
-void writeResolutionCsv(const std::string& path, const std::vector<RunResult>& runs) {
-    std::string s = "Formation;Dp [m];Particles;RunUp R [m];RunUpHeld [m];Inundation X [m];ReductionR [%];"
-                    "ReductionX [%];SolverWall [s];Steps;Status\n";
+bool writeResolutionCsv(const std::string& path, const std::vector<RunResult>& runs) {
+    // The formations done at two dp or more, their runs finest last.
     std::map<std::string, std::vector<const RunResult*>> byName;
-    for (const auto& r : runs) byName[r.formation.name()].push_back(&r);
-    for (auto& [name, v] : byName)
+    for (const auto& r : runs)
+        if (r.status == "done") byName[r.formation.name()].push_back(&r);
+    std::string s = "Formation;Dp [m];Particles;RunUp R [m];RunUpHeld [m];Inundation X [m];ReductionR [%];"
+                    "ReductionX [%];RunUpChangeToFinest [%];ReductionRChangeToFinest [points];SolverWall [s];Steps;"
+                    "ParticleStepsPerSecond;Card\n";
+    bool any = false;
+    for (auto& [name, v] : byName) {
+        if (v.size() < 2) continue;
+        std::sort(v.begin(), v.end(), [](const RunResult* a, const RunResult* b) { return a->dp > b->dp; });
+        const RunResult* fine = v.back();
+        const RunResult* fineRef = reference(runs, fine->dp);
+        const double fineRed = fineRef ? reductionPercent(fineRef->runUp, fine->runUp) : std::nan("");
         for (const RunResult* r : v) {
             const RunResult* ref = reference(runs, r->dp);
-            const bool ok = r->status == "done";
-            s += name + ";" + num(r->dp) + ";" + std::to_string(r->particles) + ";" + (ok ? num(r->runUp) : "") + ";" +
-                 (ok ? num(r->runUpHeld) : "") + ";" + (ok ? num(r->inundation) : "") + ";" +
-                 (ok && ref ? num(reductionPercent(ref->runUp, r->runUp), 4) : "") + ";" +
-                 (ok && ref ? num(reductionPercent(ref->inundation, r->inundation), 4) : "") + ";" +
-                 num(r->solverSeconds, 5) + ";" + std::to_string(r->steps) + ";" + r->status + "\n";
+            const double red = ref ? reductionPercent(ref->runUp, r->runUp) : std::nan("");
+            const double rate = r->solverSeconds > 0 ? double(r->particles) * double(r->steps) / r->solverSeconds : std::nan("");
+            s += name + ";" + num(r->dp) + ";" + std::to_string(r->particles) + ";" + num(r->runUp) + ";" + num(r->runUpHeld) +
+                 ";" + num(r->inundation) + ";" + num(red, 4) + ";" +
+                 (ref ? num(reductionPercent(ref->inundation, r->inundation), 4) : "") + ";" +
+                 num(std::round(100000.0 * (r->runUp - fine->runUp) / fine->runUp) / 1000 + 0.0, 4) + ";" + num(std::round((red - fineRed) * 1000) / 1000 + 0.0, 4) + ";" +
+                 num(r->solverSeconds, 5) + ";" + std::to_string(r->steps) + ";" + num(rate, 4) + ";" + cell(r->card) + "\n";
         }
-    writeFileAtomic(path, s);
+        any = true;
+    }
+    if (any) writeFileAtomic(path, s);
+    return any;
+}
+
+void writeResolutionPlot(const std::string& path, const std::vector<RunResult>& runs) {
+    std::map<std::string, std::vector<const RunResult*>> byName;
+    for (const auto& r : runs)
+        if (r.status == "done") byName[r.formation.name()].push_back(&r);
+    ChartPanel ru{"Run-up R against particle spacing", "dp [m]", "R [m]", {}};
+    ChartPanel wall{"Solver wall time against particle spacing", "dp [m]", "solver wall [s]", {}};
+    size_t k = 0;
+    for (auto& [name, v] : byName) {
+        if (v.size() < 2) continue;
+        std::sort(v.begin(), v.end(), [](const RunResult* a, const RunResult* b) { return a->dp > b->dp; });
+        ChartSeries a{name, {}, {}, chartColour(k)}, w{name, {}, {}, chartColour(k)};
+        for (const RunResult* r : v) {
+            a.x.push_back(r->dp), a.y.push_back(r->runUp);
+            w.x.push_back(r->dp), w.y.push_back(r->solverSeconds);
+        }
+        ru.series.push_back(a), wall.series.push_back(w);
+        ++k;
+    }
+    if (k) post::writeChartPng(path, {ru, wall});
 }
 
 void writeStudyPlots(const std::string& outDir, const std::vector<RunResult>& runs,

@@ -21,7 +21,12 @@ double reductionPercent(double ref, double v);
 void writeStudyPlots(const std::string& outDir, const std::vector<RunResult>& runs,
                      const std::function<std::string(const RunResult&)>& runFolder);
 
-// resolution.csv: per formation and dp, R, X, the reduction and the wall time, for the runs at several dp.
-void writeResolutionCsv(const std::string& path, const std::vector<RunResult>& runs);
+// resolution.csv: for each formation done at several dp, per dp: R, X, the reduction, their change against the
+// finest dp, the solver wall time, steps and particle-steps per second. Written only when some formation has
+// two dp or more (returns whether it was).
+bool writeResolutionCsv(const std::string& path, const std::vector<RunResult>& runs);
+
+// resolution.png: R and the solver wall time against dp, one curve per formation done at several dp.
+void writeResolutionPlot(const std::string& path, const std::vector<RunResult>& runs);
 
 }  // namespace coast::study

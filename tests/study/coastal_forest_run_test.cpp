@@ -146,3 +146,44 @@ TEST(CoastalForestStudy, BadCommandLines) {
     }
     EXPECT_FALSE(fs::exists(out / "r"));
 }
+
+// The tables cover the whole results folder: a sweep at one dp and a resolution study at another, run by
+// separate commands, end in one summary.csv, and resolution.csv compares each formation with its finest dp.
+TEST(CoastalForestStudy, TablesCoverEveryFinishedRunOfTheFolder) {
+    const fs::path out = coast::test::scratchDir("cf_tables");
+    auto put = [&](const std::string& name, double dp, double runUp, double wall) {
+        RunResult r;
+        r.formation = formationByName(name), r.dp = dp, r.status = "done";
+        r.runUp = r.runUpHeld = runUp, r.inundation = runUp / 0.1;
+        r.particles = 1000, r.steps = 500, r.solverSeconds = wall, r.card = "test card";
+        std::ostringstream d;
+        d << name << "_dp" << dp;
+        fs::create_directories(out / "runs" / d.str());
+        saveRunResult((out / "runs" / d.str() / "result.csv").string(), r);
+    };
+    put("none", 0.2, 1.0, 10), put("rect_N3_R2", 0.2, 0.8, 11);  // the "sweep"
+    put("none", 0.1, 1.25, 80), put("rect_N3_R2", 0.1, 1.0, 90);  // the "resolution study"
+    put("stag_N2_R2", 0.1, 1.1, 85);                               // one dp only: no resolution row
+    fs::create_directories(out / "runs" / "someone_elses_folder");
+    fs::create_directories(out / "runs" / "rect_N1_R1_dp0.1");      // begun, not finished: no row
+    const std::vector<std::string> cmd{kTool, "-def", kDef2d, "-out", out.string(), "-dp:0.2", "-only:none", "-summaryonly"};
+    ASSERT_EQ(runLogged(cmd, (out / "log").string()), 0) << slurp(out / "log");
+    EXPECT_NE(slurp(out / "log").find("someone_elses_folder names no run of the study"), std::string::npos) << slurp(out / "log");
+    // summary.csv: the five finished runs, coarse dp first, in the paper's order; reductions per dp.
+    std::istringstream sum(slurp(out / "summary.csv"));
+    std::vector<std::string> rows;
+    for (std::string l; std::getline(sum, l);) rows.push_back(l.substr(0, l.find(';', l.find(';', 0) + 1)) + "|" + l);
+    ASSERT_EQ(rows.size(), 6u) << slurp(out / "summary.csv");
+    const char* order[] = {"none;none", "rect_N3_R2;rectilinear", "none;none", "rect_N3_R2;rectilinear", "stag_N2_R2;staggered"};
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(rows[i + 1].rfind(order[i], 0), 0u) << rows[i + 1];
+    EXPECT_NE(rows[2].find(";20;20;20;"), std::string::npos) << rows[2];  // (1.0 - 0.8)/1.0 at dp 0.2
+    EXPECT_NE(rows[4].find(";20;20;20;"), std::string::npos) << rows[4];  // (1.25 - 1.0)/1.25 at dp 0.1
+    EXPECT_NE(rows[5].find(";12;12;12;"), std::string::npos) << rows[5];  // (1.25 - 1.1)/1.25
+    // resolution.csv: R against the finest dp, -20 % for both at dp 0.2; the reduction, the same 20 %, moved 0.
+    const std::string res = slurp(out / "resolution.csv");
+    EXPECT_NE(res.find("\nnone;0.2;1000;1;1;10;0;0;-20;0;10;500;5e+04;test card\n"), std::string::npos) << res;
+    EXPECT_NE(res.find("\nrect_N3_R2;0.2;1000;0.8;0.8;8;20;20;-20;0;11;500;4.545e+04;test card\n"), std::string::npos) << res;
+    EXPECT_NE(res.find("\nrect_N3_R2;0.1;1000;1;1;10;20;20;0;0;90;"), std::string::npos) << res;
+    EXPECT_EQ(res.find("stag_N2_R2"), std::string::npos) << res;
+    EXPECT_TRUE(fs::file_size(out / "resolution.png") > 1000);
+}
