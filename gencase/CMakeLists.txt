@@ -36,6 +36,7 @@ add_library(coast_gencase STATIC
   src/case_xml_output.cpp
   src/case_bi4_output.cpp
   src/particle_vtk.cpp
+  src/mk_cells.cpp
   src/schema_check.cpp
   src/normals_def.cpp
   src/bound_normals.cpp

@@ -41,6 +41,7 @@ add_library(coast_postproc STATIC
   lib/runup_tool.cpp
   lib/kernel_sum_grid.cpp
   lib/free_surface_mesh.cpp
+  lib/surface_particle_vars.cpp
   lib/plane_slice.cpp
   lib/surface_slice.cpp
   lib/isosurface_tool.cpp

@@ -13,6 +13,7 @@
 
 #include "case_generator.h"
 #include "case_outputs.h"
+#include "mk_cells.h"
 #include "coast/atomic_file.h"
 #include "coast/command_line.h"
 #include "coast/error.h"
@@ -30,7 +31,8 @@ const char* kUsage =
     "Usage: gencase Case_Def[.xml] out/Case [options]\n"
     "  Reads the case definition and writes out/Case.xml and out/Case.bi4.\n"
     "Options:\n"
-    "  -save:<list>   files to save: all, or +vtkall,+vtkbound,+vtkfluid (and -… to drop)\n"
+    "  -save:<list>   files to save: all (the three VTK files and _MkCells.vtk), or +vtkall,+vtkbound,\n"
+    "                 +vtkfluid (and -… to drop)\n"
     "  -dp:<value>    distance between particles (replaces the definition's dp)\n"
     "  -evars:N=v:…   values for predefinition variables\n"
     "  -validate[:xsd] check the definition against the schema first (xml_schemas/gencase_def.xsd)\n"
@@ -39,6 +41,7 @@ const char* kUsage =
 
 struct SaveSet {
     bool all = false, bound = false, fluid = false;
+    bool mkCells = false;  // _MkCells.vtk: GenCase writes it with -save:all
 };
 
 SaveSet parseSave(const std::string& v) {
@@ -48,7 +51,7 @@ SaveSet parseSave(const std::string& v) {
     while (std::getline(ss, w, ',')) {
         bool on = true;
         if (!w.empty() && (w[0] == '+' || w[0] == '-')) { on = w[0] == '+'; w = w.substr(1); }
-        if (w == "all") s.all = s.bound = s.fluid = on;
+        if (w == "all") s.all = s.bound = s.fluid = s.mkCells = on;
         else if (w == "vtkall") s.all = on;
         else if (w == "vtkbound") s.bound = on;
         else if (w == "vtkfluid") s.fluid = on;
@@ -172,6 +175,11 @@ int generate(const std::string& defFile, const std::string& outCase, const SaveS
     if (!prefix.parent_path().empty()) fs::create_directories(prefix.parent_path());
     auto outFile = [&](const std::string& suffix) { return outCase + suffix; };
     for (const auto& f : g.shapeFiles) writeShapeVtk((prefix.parent_path() / f.name).string(), f.shapes);
+    if (save.mkCells) {
+        const auto quads = mkCellQuads(g);
+        writeMkCellsVtk(outFile("_MkCells.vtk"), quads);
+        out << outFile("_MkCells.vtk") << "  (shapes:" << quads.size() << ", points:" << 4 * quads.size() << ")\n";
+    }
     writeCaseBi4(outFile(".bi4"), g);
     if (save.all) writeParticleVtk(outFile("_All.vtk"), g, VtkSelection::All);
     if (save.bound) writeParticleVtk(outFile("_Bound.vtk"), g, VtkSelection::Bound);

@@ -20,6 +20,7 @@
 #include "part_series.h"
 #include "particle_filter.h"
 #include "progress.h"
+#include "surface_particle_vars.h"
 #include "surface_slice.h"
 #include "tool_options.h"
 #include "water_elevation.h"
@@ -44,8 +45,9 @@ const char* kHelp =
     "  -kernel:<name>        wendland (default) or cubic; h from the Part files\n"
     "  -onlytype:<list>      particles that make the surface (default -all,+fluid); -onlymk:<list>\n"
     "  -onlypos:xmin:ymin:zmin:xmax:ymax:zmax   only particles inside this box\n"
-    "  -vars:<list>          what the mesh carries, interpolated onto its vertices (Shepard): vel, rhop,\n"
-    "                        press (default all three)\n"
+    "  -vars:<list>          what the mesh carries on its vertices: vel, rhop, press, mass, vol interpolated\n"
+    "                        (Shepard); idp, type, mk of the vertex's nearest particle (default vel, rhop,\n"
+    "                        press)\n"
     "  -saveslice <file>     the lines where the planes cut the surface: <file>_NNNN.vtk (and .vtp,\n"
     "                        <file>.pvd), cell data Slice = the plane's number; in 2-D the surface line itself\n"
     "  -slicevec:px:py:pz:nx:ny:nz    a plane through point p with normal n (several may be given)\n"
@@ -58,22 +60,21 @@ const char* kHelp =
     "  -h                    this help\n"
     "Refused by name (exit 2): IsoSurface's -casein, -files, -move, -threads, -onlyposfile, -viscoart, -viscolam,\n"
     "-gravity, -distinter_2h, -distinter, -kclimit, -kcdummy, -kcusedummy, -iso_limits, -isovar, -createdirs,\n"
-    "-opt, -ver; -vars' idp, mass, vol, type, mk, ace, vor.\n";
+    "-opt, -ver; -vars' ace, vor.\n";
 
 // IsoSurface options this isosurface does not do: each is an error naming it rather than ignored.
 const std::vector<std::string> kUnsupported = {
     "casein", "files", "move", "threads", "onlyposfile", "viscoart", "viscolam", "gravity", "distinter_2h",
     "distinter", "kclimit", "kcdummy", "kcusedummy", "iso_limits", "isovar", "createdirs", "opt", "ver"};
 
-// -vars over IsoSurface's names; only the three this mesh carries are accepted.
+// -vars over IsoSurface's names; ace and vor (derivatives) are refused.
 std::vector<std::string> meshVars(const ToolOptions& opt) {
-    const std::vector<std::string> carried = {"vel", "rhop", "press"};
     auto chosen = parseSelection(opt.value("vars").value_or(""),
-                                 {"idp", "vel", "rhop", "press", "mass", "vol", "type", "mk", "ace", "vor"}, carried,
-                                 "-vars");
+                                 {"idp", "vel", "rhop", "press", "mass", "vol", "type", "mk", "ace", "vor"},
+                                 {"vel", "rhop", "press"}, "-vars");
     for (const auto& v : chosen)
-        if (std::find(carried.begin(), carried.end(), v) == carried.end())
-            throw UsageError("-vars: " + v + " is not supported by this isosurface (vel, rhop, press)");
+        if (v == "ace" || v == "vor")
+            throw UsageError("-vars: " + v + " is not supported by this isosurface (idp, vel, rhop, press, mass, vol, type, mk)");
     return chosen;
 }
 
@@ -141,7 +142,7 @@ int run(const ToolOptions& opt) {
     PartPrefetcher reader(parts);  // reads part i+1 while part i is written
     const PartSnapshot& first = reader.next();
     const CaseBlocks blocks = CaseBlocks::load(dirData, opt.value("filexml").value_or(""), first.info);
-    if (filter.usesMk() && !blocks.hasMk())
+    if ((filter.usesMk() || std::find(vars.begin(), vars.end(), "mk") != vars.end()) && !blocks.hasMk())
         throw UsageError("mk values are unknown: no Part_Head.ibi4 in " + dirData + "; give -filexml Case.xml");
     const bool twoD = first.info.data2d;
     // IsoSurface defines a 2-D run's slice itself (the surface line); 3-D slices need their planes.
@@ -177,6 +178,7 @@ int run(const ToolOptions& opt) {
         KernelSumGrid grid = sampleKernelSum(interp, snap.pos, members, spacing, twoD);
         auto mesh = freeSurfaceMesh(grid, iso, interp);
         keepVars(mesh, vars);
+        addSurfaceParticleVars(mesh, vars, interp, snap, mass, blocks);
         if (!surface.stem.empty()) surface.write(mesh, snap.cpart, snap.time, xml, outputs);
         if (!cuts.stem.empty()) {
             auto cut = twoD ? sliceOf2DLine(mesh, sliceData) : sliceSurface(mesh, planes, sliceData);

@@ -73,6 +73,27 @@ public:
 
     KernelSums sums(const std::array<double, 3>& p) const;
     PointValues values(const std::array<double, 3>& p) const;
+
+    // The nearest chosen particle within the kernel support of p (its index in the snapshot), or -1.
+    int64_t nearest(const std::array<double, 3>& p) const {
+        int64_t best = -1;
+        double bestR = 0;
+        grid_.forEachNear(p, kernel_.support(), [&](uint32_t j, double r) {
+            if (best < 0 || r < bestR || (r == bestR && j < best)) best = j, bestR = r;  // ties: the lower index
+        });
+        return best;
+    }
+    // Σ V_j W f(j) / Σ V_j W at p for any per-particle scalar f, or the settings' dummy below the kernel-sum limit.
+    template <class F> double shepardOf(const std::array<double, 3>& p, F&& f) const {
+        double sum = 0, weighted = 0;
+        grid_.forEachNear(p, kernel_.support(), [&](uint32_t j, double r) {
+            const double vw = (*mass_)[j] / snap_->rhop[j] * kernel_.w(r);
+            sum += vw;
+            weighted += vw * f(j);
+        });
+        if (sum >= set_.kcLimit && sum > 0) return weighted / sum;
+        return set_.useDummy ? set_.dummy : weighted;
+    }
     const SphKernel& kernel() const { return kernel_; }
 
 private:

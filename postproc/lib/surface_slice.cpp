@@ -44,6 +44,9 @@ std::vector<std::pair<vtkDataArray*, vtkSmartPointer<vtkDataArray>>> likeArrays(
     return out;
 }
 
+// Integer arrays (Idp, Type, Mk) name a particle or its kind: cut points take the nearer vertex's, never a blend.
+bool isLabel(vtkDataArray* a) { return a->GetDataType() != VTK_FLOAT && a->GetDataType() != VTK_DOUBLE; }
+
 vtkSmartPointer<vtkIntArray> sliceArray() {
     auto a = vtkSmartPointer<vtkIntArray>::New();
     a->SetName("Slice");
@@ -114,7 +117,7 @@ vtkSmartPointer<vtkPolyData> sliceSurface(vtkPolyData* s, const std::vector<Slic
             const vtkIdType id = pts->InsertNextPoint(pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]),
                                                       pa[2] + t * (pb[2] - pa[2]));
             for (auto& [src, dst] : arrays) {
-                if (data == SliceData::Nearest) {
+                if (data == SliceData::Nearest || isLabel(src)) {  // a particle's Idp, Type, Mk: never blended
                     dst->InsertNextTuple(t < 0.5 ? a : b, src);
                     continue;
                 }

@@ -4,17 +4,23 @@
 // gencase does not support. A case built with different particles is never accepted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <map>
 #include <regex>
 #include <set>
 
 #include "corpus_compare.h"
+#include "gencase_test_support.h"
 #include "test_support.h"
 
 namespace {
 
 using namespace coast::gencase::test;
+namespace fs = std::filesystem;
 
 // The cases gencase reproduces today (gencase/README.md's table): these may not fall back to a refusal.
 const std::set<std::string>& casesKnownSame() {
@@ -70,6 +76,64 @@ TEST_P(GenCaseCorpus, SameAsGenCaseOrRefusedWithItsLine) {
 INSTANTIATE_TEST_SUITE_P(Examples, GenCaseCorpus, ::testing::ValuesIn(corpusCases()),
                          [](const ::testing::TestParamInfo<CorpusCase>& info) { return info.param.name; });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(GenCaseCorpus);  // the corpus is absent: nothing to run
+
+// GenCase's log names the polygon count of the _MkCells.vtk it writes with -save:all ("shapes:1,817"): ours
+// must have as many, but for these cases (all but main_11 with particles that already differ, above).
+const std::map<std::string, std::string>& mkCellsKnownToDiffer() {
+    static const std::map<std::string, std::string> m = {
+        {"chrono_04_CasePelamis", "its STL bodies' particles differ"},
+        {"chrono_06_CaseZipLine", "its STL ragdoll's particles differ"},
+        {"chrono_09_CaseTurbine", "its STL rotor's particles differ"},
+        {"inletoutlet_07_CaseCurrentHull", "its VTK hull's particles differ"},
+        {"main_13_CasePump", "its VTK pump surfaces' particles differ"},
+        {"main_11_CaseFloating", "GenCase 40 quads, ours 39,745: its particles lie off one lattice (x at 0, 1/4, 1/2 dp)"},
+    };
+    return m;
+}
+
+class GenCaseCorpusMkCells : public ::testing::TestWithParam<CorpusCase> {};
+
+TEST_P(GenCaseCorpusMkCells, PolygonCountAsGenCasesLog) {
+    const CorpusCase& c = GetParam();
+    std::ifstream logFile(c.dir / "gencase_stdout.log");
+    std::stringstream log;
+    log << logFile.rdbuf();
+    std::smatch m;
+    const std::string text = log.str();
+    ASSERT_TRUE(std::regex_search(text, m, std::regex(R"(_MkCells\.vtk  \(time:[0-9.]+s, shapes:([0-9,]+))"))) << c.name;
+    std::string digits = m[1];
+    digits.erase(std::remove(digits.begin(), digits.end(), ','), digits.end());
+    const long long theirs = std::stoll(digits);
+    const fs::path out = coast::test::scratchDir("gencase_corpus_mkcells_" + c.name) / c.name;
+    const fs::path cwd = fs::current_path();
+    fs::current_path(c.dir);  // GenCase ran in the case's folder
+    RunResult run = runGenCase({c.def.filename().string(), out.string(), "-save:all"});
+    fs::current_path(cwd);
+    if (run.rc != 0) GTEST_SKIP() << "refused (the corpus test says why): " << run.err.substr(0, 200);
+    std::ifstream vtk(out.string() + "_MkCells.vtk");
+    std::string line;
+    long long ours = -1;
+    while (std::getline(vtk, line))
+        if (line.rfind("POLYGONS ", 0) == 0) { ours = std::stoll(line.substr(9)); break; }
+    if (auto known = mkCellsKnownToDiffer().find(c.name); known != mkCellsKnownToDiffer().end()) {
+        EXPECT_NE(ours, theirs) << c.name << " now matches GenCase's MkCells: take it off the list";
+        std::cout << "[ KNOWN    ] " << c.name << " MkCells " << ours << " quads, GenCase " << theirs << ": " << known->second << "\n";
+        return;
+    }
+    EXPECT_EQ(ours, theirs) << c.name;
+}
+
+// -save:all writes the three particle VTK files as well: the cases up to 2 million particles keep this quick.
+std::vector<CorpusCase> smallCorpusCases() {
+    std::vector<CorpusCase> out;
+    for (const auto& c : corpusCases())
+        if (c.genCaseParticles > 0 && c.genCaseParticles <= 2000000) out.push_back(c);
+    return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, GenCaseCorpusMkCells, ::testing::ValuesIn(smallCorpusCases()),
+                         [](const ::testing::TestParamInfo<CorpusCase>& info) { return info.param.name; });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(GenCaseCorpusMkCells);
 
 // Without the corpus the suite above has no case; say so instead of passing silently.
 TEST(GenCaseCorpusPresence, CorpusIsReadWhenPresent) {

@@ -2,6 +2,10 @@
 // positions, densities, ids, Case.xml constants, and (coarse) the particle VTK files byte for byte.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <bit>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -235,3 +239,77 @@ TEST(ReferenceDambreakVtk, CoarseParticleVtkFilesAreByteIdentical) {
 }
 
 }  // namespace
+
+namespace {
+
+// The quads of a _MkCells.vtk: corners (sorted: the winding is not compared), Mk and Type, in file order.
+struct MkCellsFile {
+    std::vector<std::vector<std::array<float, 3>>> corners;
+    std::vector<uint16_t> mk;
+    std::vector<uint8_t> type;
+    size_t bytes = 0;
+};
+
+MkCellsFile readMkCells(const fs::path& p) {
+    const std::vector<uint8_t> b = coast::test::readBytes(p);
+    const std::string s(b.begin(), b.end());
+    MkCellsFile f;
+    f.bytes = b.size();
+    auto after = [&](const std::string& tag) {
+        const size_t at = s.find(tag);
+        EXPECT_NE(at, std::string::npos) << tag << " in " << p;
+        return at == std::string::npos ? s.size() : s.find('\n', at) + 1;
+    };
+    auto big = [&](size_t at, size_t n) {
+        uint32_t v = 0;
+        for (size_t k = 0; k < n; ++k) v = (v << 8) | uint8_t(s[at + k]);
+        return v;
+    };
+    const size_t np = std::stoul(s.substr(s.find("POINTS ") + 7));
+    size_t at = after("POINTS ");
+    for (size_t q = 0; q < np / 4; ++q) {
+        std::vector<std::array<float, 3>> c;
+        for (int k = 0; k < 4; ++k) {
+            std::array<float, 3> v;
+            for (int d = 0; d < 3; ++d) v[d] = std::bit_cast<float>(big(at, 4)), at += 4;
+            c.push_back(v);
+        }
+        // Sorted on a 1e-5 m grid, far coarser than float's rounding here and far finer than the dp/1000 inset.
+        auto grid = [](const std::array<float, 3>& v) {
+            return std::array<long, 3>{std::lround(v[0] * 1e5), std::lround(v[1] * 1e5), std::lround(v[2] * 1e5)};
+        };
+        std::sort(c.begin(), c.end(), [&](const auto& a, const auto& b) { return grid(a) < grid(b); });
+        f.corners.push_back(c);
+    }
+    at = after("LOOKUP_TABLE default");
+    for (size_t q = 0; q < np / 4; ++q) f.mk.push_back(uint16_t(big(at + 2 * q, 2)));
+    at = after(" unsigned_char");
+    for (size_t q = 0; q < np / 4; ++q) f.type.push_back(uint8_t(s[at + q]));
+    return f;
+}
+
+}  // namespace
+
+// -save:all also writes GenCase's _MkCells.vtk: the faces where a particle's dp cube meets an empty cube or one of
+// another mk, merged into rectangles. Against GenCase's own file for the coarse dam break: the same 50 quads in the
+// same order, with the same corners, Mk and Type, and the file the same size (the corners' order around a quad,
+// its winding, is GenCase's for 32 of the 50 and not compared).
+TEST(ReferenceDambreakVtk, MkCellsAsGenCase) {
+    COAST_REQUIRE_REFERENCE();
+    fs::path scratch = coast::test::scratchDir("gencase_ref_mkcells");
+    fs::path ref = coast::test::coarseDir();
+    auto r = runGenCase({(ref / "CaseDambreakCoarse_Def").string(), (scratch / "CaseDambreakCoarse").string(), "-save:all"});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const MkCellsFile ours = readMkCells(scratch / "CaseDambreakCoarse_MkCells.vtk");
+    const MkCellsFile theirs = readMkCells(ref / "CaseDambreakCoarse_MkCells.vtk");
+    EXPECT_EQ(ours.bytes, theirs.bytes);
+    ASSERT_EQ(theirs.corners.size(), 50u);
+    ASSERT_EQ(ours.corners.size(), theirs.corners.size());
+    for (size_t q = 0; q < theirs.corners.size(); ++q) {
+        for (int k = 0; k < 4; ++k)
+            for (int d = 0; d < 3; ++d)
+                EXPECT_NEAR(ours.corners[q][k][d], theirs.corners[q][k][d], 1e-6) << "quad " << q << " corner " << k;
+        EXPECT_EQ(ours.mk[q], theirs.mk[q]) << "quad " << q;
+        EXPECT_EQ(ours.type[q], theirs.type[q]) << "quad " << q;
+    }
+}

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "isosurface_tool.h"
 #include "synthetic_data.h"
@@ -179,10 +180,58 @@ TEST(IsoSurfaceSlice, BadSliceOptionsAreRefusedByName) {
     EXPECT_EQ(run({"-dirin", data3, "-saveslice", out, "-slicevec:0:0:0:0:0:1", "-slicedata:linear"}, "-slicedata"), 2);
     EXPECT_EQ(run({"-dirin", data3, "-saveiso", out, "-slicevec:0:0:0:0:0:1"}, "define the planes"), 2);
     EXPECT_EQ(run({"-dirin", data3, "-saveiso", out, "-slicedata:none"}, "-slicedata is for -saveslice"), 2);
-    EXPECT_EQ(run({"-dirin", data3, "-saveiso", out, "-vars:-all,vel,rhop,idp,type"}, "idp is not supported"), 2);
+    EXPECT_EQ(run({"-dirin", data3, "-saveiso", out, "-vars:-all,vel,ace"}, "ace is not supported"), 2);
     EXPECT_EQ(run({"-dirin", data3, "-saveiso", out, "-kclimit:0.5"}, "-kclimit is not supported"), 2);
     EXPECT_EQ(run({"-dirin", data3, "-saveiso", out, "-isovar:mass:3"}, "-isovar is not supported"), 2);
     EXPECT_EQ(run({"-dirin", data3}, "nothing to do"), 2);
     EXPECT_EQ(run({"-dirin", data2, "-saveslice", out, "-slicevec:0:0:0:1:0:0"}, "in 2-D the slice"), 2);
     EXPECT_FALSE(fs::exists(d3 / "o"));
+}
+
+// -vars as DualSPHysics's dam-break script gives it (-vars:-all,vel,rhop,idp,type) and the other particle
+// variables: labels are the nearest particle's (checked here by brute force over the lattice), mass and volume
+// are interpolated (ρ0·dp³ and dp³ for still water at ρ0), and a slice never blends two particles' Idp.
+TEST(IsoSurfaceSlice, ParticleVariablesOnTheSurface) {
+    fs::path d = test::scratchDir("surface_vars");
+    test::SyntheticParticles p;
+    test::addLattice(p, kDp, 0.1, 0.3, 0.1, 0.3, 0.1, 0.3);
+    for (size_t k = 0; k < p.size(); ++k) p.ids.push_back(uint32_t(100 + 3 * k));  // ids are not indices
+    test::writeSyntheticPart(d / "data", 0, 0.25, kDp, false, p);
+    ASSERT_EQ(runIsoSurface({"-dirin", (d / "data").string(), "-saveiso", (d / "Surface").string(), "-saveslice",
+                             (d / "Slices").string(), "-slicevec:0.2:0.2:0.2:0:0:1",
+                             "-vars:-all,vel,rhop,idp,type,mk,mass,vol", "-savexml:0", "-quiet"}),
+              0);
+    auto s = readVtk(d / "Surface_0000.vtk");
+    ASSERT_GT(s->GetNumberOfPoints(), 500);
+    auto* idp = s->GetPointData()->GetArray("Idp");
+    auto* type = s->GetPointData()->GetArray("Type");
+    auto* mk = s->GetPointData()->GetArray("Mk");
+    auto* mass = s->GetPointData()->GetArray("Mass");
+    auto* vol = s->GetPointData()->GetArray("Vol");
+    ASSERT_TRUE(idp && type && mk && mass && vol);
+    EXPECT_NE(s->GetPointData()->GetArray("Vel"), nullptr);
+    EXPECT_EQ(s->GetPointData()->GetArray("Press"), nullptr);  // -all,vel,rhop,... leaves press out
+    std::set<double> surfaceIds;
+    for (vtkIdType i = 0; i < s->GetNumberOfPoints(); i += 7) {
+        double q[3];
+        s->GetPoint(i, q);
+        size_t best = 0;
+        double bestD = 1e300;
+        for (size_t k = 0; k < p.size(); ++k) {
+            const double dx = p.pos[3 * k] - q[0], dy = p.pos[3 * k + 1] - q[1], dz = p.pos[3 * k + 2] - q[2];
+            const double dd = dx * dx + dy * dy + dz * dz;
+            if (dd < bestD - 1e-12) bestD = dd, best = k;
+        }
+        EXPECT_EQ(idp->GetComponent(i, 0), p.ids[best]) << q[0] << " " << q[1] << " " << q[2];
+        EXPECT_EQ(type->GetComponent(i, 0), 3);  // fluid
+        EXPECT_EQ(mk->GetComponent(i, 0), 1);    // the synthetic head's fluid block
+        EXPECT_NEAR(mass->GetComponent(i, 0), 1000 * kDp * kDp * kDp, 1e-9);
+        EXPECT_NEAR(vol->GetComponent(i, 0), kDp * kDp * kDp, 1e-12);
+    }
+    for (vtkIdType i = 0; i < s->GetNumberOfPoints(); ++i) surfaceIds.insert(idp->GetComponent(i, 0));
+    auto cut = readVtk(d / "Slices_0000.vtk");
+    ASSERT_GT(cut->GetNumberOfLines(), 60);
+    auto* cutIdp = cut->GetPointData()->GetArray("Idp");
+    ASSERT_NE(cutIdp, nullptr);
+    for (vtkIdType i = 0; i < cut->GetNumberOfPoints(); ++i) EXPECT_EQ(surfaceIds.count(cutIdp->GetComponent(i, 0)), 1u);
 }
