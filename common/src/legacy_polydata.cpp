@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstring>
 #include <fstream>
+#include <stdexcept>
 
 #include "coast/atomic_file.h"
 #include "coast/error.h"
@@ -239,12 +240,19 @@ void writeLegacyPolyData(const std::string& path, const PolyData& d) {
     }
     for (size_t a = 0; a < d.cellInts.size(); ++a) {
         const auto& [name, values] = d.cellInts[a];
+        const std::string type = a < d.cellIntTypes.size() ? d.cellIntTypes[a] : "int";
+        if (type != "int" && type != "unsigned_short" && type != "unsigned_char")
+            throw std::invalid_argument("writeLegacyPolyData: cell array " + name + " has unknown type " + type);
         if (a == 0)
-            o += "\nCELL_DATA " + std::to_string(d.polygons.size()) + "\nSCALARS " + name + " int\nLOOKUP_TABLE default\n";
+            o += "\nCELL_DATA " + std::to_string(d.polygons.size()) + "\nSCALARS " + name + " " + type + "\nLOOKUP_TABLE default\n";
         else
             o += (a == 1 ? "\nFIELD FieldData " + std::to_string(d.cellInts.size() - 1) + "\n" : std::string("\n")) +
-                 name + " 1 " + std::to_string(values.size()) + " int\n";
-        for (int32_t v : values) putBig(o, v);
+                 name + " 1 " + std::to_string(values.size()) + " " + type + "\n";
+        for (int32_t v : values) {
+            if (type == "int") putBig(o, v);
+            else if (type == "unsigned_short") putBig(o, static_cast<uint16_t>(v));
+            else o.push_back(static_cast<char>(static_cast<uint8_t>(v)));
+        }
     }
     o += "\n";
     writeFileAtomic(path, o);

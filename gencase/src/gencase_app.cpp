@@ -170,15 +170,15 @@ int generate(const std::string& defFile, const std::string& outCase, const SaveS
     }
     printSummary(out, g);
 
+    const std::vector<MkCellQuad> mkCells = save.mkCells ? mkCellQuads(g) : std::vector<MkCellQuad>{};
     // Everything is computed; only now does anything reach the disk.
     fs::path prefix(outCase);
     if (!prefix.parent_path().empty()) fs::create_directories(prefix.parent_path());
     auto outFile = [&](const std::string& suffix) { return outCase + suffix; };
     for (const auto& f : g.shapeFiles) writeShapeVtk((prefix.parent_path() / f.name).string(), f.shapes);
     if (save.mkCells) {
-        const auto quads = mkCellQuads(g);
-        writeMkCellsVtk(outFile("_MkCells.vtk"), quads);
-        out << outFile("_MkCells.vtk") << "  (shapes:" << quads.size() << ", points:" << 4 * quads.size() << ")\n";
+        writeMkCellsVtk(outFile("_MkCells.vtk"), mkCells);
+        out << outFile("_MkCells.vtk") << "  (shapes:" << mkCells.size() << ", points:" << 4 * mkCells.size() << ")\n";
     }
     writeCaseBi4(outFile(".bi4"), g);
     if (save.all) writeParticleVtk(outFile("_All.vtk"), g, VtkSelection::All);

@@ -1,13 +1,12 @@
 #include "mk_cells.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstring>
 #include <map>
+#include <stdexcept>
 #include <unordered_map>
 
-#include "coast/atomic_file.h"
+#include "coast/legacy_polydata.h"
 
 namespace coast::gencase {
 
@@ -50,12 +49,6 @@ std::vector<Rect> mergeFaces(std::vector<Face>& faces) {
     return done;
 }
 
-template <class T> void putBig(std::string& o, T v) {
-    auto u = std::bit_cast<std::array<char, sizeof(T)>>(v);
-    if constexpr (std::endian::native == std::endian::little) std::reverse(u.begin(), u.end());
-    o.append(u.data(), u.size());
-}
-
 }  // namespace
 
 std::vector<MkCellQuad> mkCellQuads(const GeneratedCase& c) {
@@ -74,7 +67,12 @@ std::vector<MkCellQuad> mkCellQuads(const GeneratedCase& c) {
     at.reserve(n * 2);
     auto key = [](int64_t x, int64_t y, int64_t z) { return (uint64_t(z) << 42) | (uint64_t(y) << 21) | uint64_t(x); };
     for (size_t i = 0; i < n; ++i) {
-        for (int k = 0; k < 3; ++k) cell[i][k] = std::llround((ps.posd[3 * i + k] - ps.posMin[k]) / dp);
+        for (int k = 0; k < 3; ++k) {
+            cell[i][k] = std::llround((ps.posd[3 * i + k] - ps.posMin[k]) / dp);
+            if (cell[i][k] >= (int64_t(1) << 21))  // the key below holds 21 bits an axis
+                throw std::runtime_error("_MkCells.vtk: the case spans more than 2,097,151 dp along " +
+                                         std::string(1, "xyz"[k]) + ", more cells than it can index");
+        }
         at[key(cell[i][0], cell[i][1], cell[i][2])] = uint32_t(i);
     }
     auto mkAt = [&](std::array<int64_t, 3> q) -> int {
@@ -122,23 +120,17 @@ std::vector<MkCellQuad> mkCellQuads(const GeneratedCase& c) {
 }
 
 void writeMkCellsVtk(const std::string& path, const std::vector<MkCellQuad>& quads) {
-    const size_t m = quads.size();
-    std::string o = "# vtk DataFile Version 3.0\nvtk output\nBINARY\nDATASET POLYDATA\n";
-    o += "POINTS " + std::to_string(4 * m) + " float\n";
-    for (const auto& q : quads)
-        for (const auto& p : q.corners)
-            for (double c : p) putBig(o, static_cast<float>(c));
-    o += "\nPOLYGONS " + std::to_string(m) + " " + std::to_string(5 * m) + "\n";
-    for (size_t i = 0; i < m; ++i) {
-        putBig(o, int32_t(4));
-        for (int k = 0; k < 4; ++k) putBig(o, int32_t(4 * i + k));
+    PolyData d;
+    std::vector<int32_t> mk, type;
+    for (const auto& q : quads) {
+        const int first = static_cast<int>(d.points.size());
+        d.points.insert(d.points.end(), q.corners.begin(), q.corners.end());
+        d.polygons.push_back({first, first + 1, first + 2, first + 3});
+        mk.push_back(q.mk), type.push_back(q.type);
     }
-    o += "\nCELL_DATA " + std::to_string(m) + "\nSCALARS Mk unsigned_short\nLOOKUP_TABLE default\n";
-    for (const auto& q : quads) putBig(o, q.mk);
-    o += "\nFIELD FieldData 1\nType 1 " + std::to_string(m) + " unsigned_char\n";
-    for (const auto& q : quads) o.push_back(static_cast<char>(q.type));
-    o += "\n";
-    writeFileAtomic(path, o);
+    d.cellInts = {{"Mk", std::move(mk)}, {"Type", std::move(type)}};
+    d.cellIntTypes = {"unsigned_short", "unsigned_char"};
+    writeLegacyPolyData(path, d);
 }
 
 }  // namespace coast::gencase

@@ -20,8 +20,8 @@ struct MkCellQuad {
 };
 std::vector<MkCellQuad> mkCellQuads(const GeneratedCase& c);
 
-// Legacy binary POLYDATA as GenCase writes it: POINTS float, POLYGONS, cell SCALARS Mk unsigned_short and a
-// FIELD with Type unsigned_char. Atomic.
+// Legacy binary POLYDATA as GenCase writes it (writeLegacyPolyData): POINTS float, POLYGONS, cell SCALARS Mk
+// unsigned_short and a FIELD with Type unsigned_char. Atomic.
 void writeMkCellsVtk(const std::string& path, const std::vector<MkCellQuad>& quads);
 
 }  // namespace coast::gencase

@@ -27,11 +27,10 @@ void PointInterpolator::setParticles(const PartSnapshot& snap, const std::vector
 
 KernelSums PointInterpolator::sums(const std::array<double, 3>& p) const {
     KernelSums s;
-    grid_.forEachNear(p, kernel_.support(), [&](uint32_t j, double r) {
-        const double m = (*mass_)[j], rho = snap_->rhop[j];
+    forEachWeight(p, [&](uint32_t j, double volume, double w) {
         const float* v = &snap_->vel[3 * size_t(j)];
         const double speed = set_.speed ? std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]) : 0.0;
-        s.add(m / rho, kernel_.w(r), v, speed, rho, set_.pressure ? double(press_[j]) : 0.0, set_.speed, set_.pressure);
+        s.add(volume, w, v, speed, snap_->rhop[j], set_.pressure ? double(press_[j]) : 0.0, set_.speed, set_.pressure);
     });
     return s;
 }
@@ -39,7 +38,7 @@ KernelSums PointInterpolator::sums(const std::array<double, 3>& p) const {
 PointValues shepardValues(const KernelSums& s, const InterpolationSettings& set) {
     PointValues v;
     v.kernelSum = s.kernelSum;
-    v.valid = s.kernelSum >= set.kcLimit && s.kernelSum > 0;
+    v.valid = shepardApplies(s.kernelSum, set);
     if (v.valid) {
         for (int k = 0; k < 3; ++k) v.vel[k] = s.vel[k] / s.kernelSum;
         v.velMag = s.velMag / s.kernelSum;
@@ -69,9 +68,9 @@ bool PointInterpolator::linearFit(const std::array<double, 3>& p, PointValues& v
     Mat m = Mat::Zero();
     Eigen::Matrix<double, 4, 6> rhs = Eigen::Matrix<double, 4, 6>::Zero();
     const double h = kernel_.h();
-    grid_.forEachNear(p, kernel_.support(), [&](uint32_t j, double r) {
+    forEachWeight(p, [&](uint32_t j, double volume, double w) {
         const double* q = &snap_->pos[3 * size_t(j)];
-        const double vw = (*mass_)[j] / snap_->rhop[j] * kernel_.w(r);
+        const double vw = volume * w;
         Eigen::Vector4d b(1, (q[0] - p[0]) / h, set_.twoD ? 0 : (q[1] - p[1]) / h, (q[2] - p[2]) / h);
         m += vw * b * b.transpose();
         const float* vel = &snap_->vel[3 * size_t(j)];

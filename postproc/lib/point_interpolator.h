@@ -57,6 +57,11 @@ struct InterpolationSettings {
     bool speed = true;        // false: speeds are neither computed nor interpolated (velMag stays 0)
 };
 
+// Whether a point's kernel sum is enough for the Shepard correction (the settings' limit, and above zero).
+inline bool shepardApplies(double kernelSum, const InterpolationSettings& set) {
+    return kernelSum >= set.kcLimit && kernelSum > 0;
+}
+
 // The Shepard-corrected values of one point's sums, or the dummy (or the raw sums) below the limit;
 // shared by the gather (PointInterpolator) and the scatter (ScatterInterpolator) paths.
 PointValues shepardValues(const KernelSums& s, const InterpolationSettings& set);
@@ -86,17 +91,22 @@ public:
     // Σ V_j W f(j) / Σ V_j W at p for any per-particle scalar f, or the settings' dummy below the kernel-sum limit.
     template <class F> double shepardOf(const std::array<double, 3>& p, F&& f) const {
         double sum = 0, weighted = 0;
-        grid_.forEachNear(p, kernel_.support(), [&](uint32_t j, double r) {
-            const double vw = (*mass_)[j] / snap_->rhop[j] * kernel_.w(r);
-            sum += vw;
-            weighted += vw * f(j);
+        forEachWeight(p, [&](uint32_t j, double volume, double w) {
+            sum += volume * w;
+            weighted += volume * w * f(j);
         });
-        if (sum >= set_.kcLimit && sum > 0) return weighted / sum;
+        if (shepardApplies(sum, set_)) return weighted / sum;
         return set_.useDummy ? set_.dummy : weighted;
     }
     const SphKernel& kernel() const { return kernel_; }
 
 private:
+    // Calls f(j, V_j = m_j/ρ_j, W(r_j)) for every chosen particle within the kernel support of p: the one
+    // place the interpolation's weights are formed.
+    template <class F> void forEachWeight(const std::array<double, 3>& p, F&& f) const {
+        grid_.forEachNear(p, kernel_.support(),
+                          [&](uint32_t j, double r) { f(j, double((*mass_)[j]) / snap_->rhop[j], kernel_.w(r)); });
+    }
     bool linearFit(const std::array<double, 3>& p, PointValues& v) const;
 
     SphKernel kernel_;

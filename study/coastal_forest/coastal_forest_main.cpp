@@ -243,11 +243,9 @@ int run(const post::ToolOptions& o) {
         std::vector<std::thread> pool;
         for (int w = 0; w < std::min<int>(workers, int(jobs.size())); ++w) pool.emplace_back(worker, w);
         for (auto& t : pool) t.join();
-    } else {
-        for (size_t i = 0; i < jobs.size(); ++i) {
+    } else {  // -summaryonly: what the folder holds (below) gives each run its row
+        for (size_t i = 0; i < jobs.size(); ++i)
             results[i].formation = jobs[i].f, results[i].dp = jobs[i].dp, results[i].status = "missing";
-            if (fs::exists(fs::path(runDir(so, jobs[i].f, jobs[i].dp)) / "unstable.txt")) results[i].status = "unstable";
-        }
     }
     // What this call ran or found, with every other finished run of the folder: the sweep at one dp and the
     // resolution study at others end in one summary.
@@ -258,8 +256,8 @@ int run(const post::ToolOptions& o) {
         auto same = [&](const RunResult& t) { return t.formation.name() == r.formation.name() && t.dp == r.dp; };
         auto it = std::find_if(table.begin(), table.end(), same);
         if (it == table.end()) table.push_back(r);
-        else if (r.status != "missing") *it = r;  // this call's own account (its message) of a run it touched
-        if (r.status == "missing" && it != table.end()) r = *it;
+        else if (r.status == "missing") r = *it;  // found in the folder
+        else *it = r;  // this call's own account (its message) of a run it touched
     }
     sortRuns(table);
     int bad = 0;

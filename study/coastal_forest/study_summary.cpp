@@ -58,6 +58,17 @@ bool readColumns(const fs::path& p, size_t tCol, size_t vCol, std::vector<double
     return !t.empty();
 }
 
+// The finished runs of each formation done at two dp or more, coarse first (finest last).
+std::map<std::string, std::vector<const RunResult*>> doneAtSeveralDp(const std::vector<RunResult>& runs) {
+    std::map<std::string, std::vector<const RunResult*>> byName;
+    for (const auto& r : runs)
+        if (r.status == "done") byName[r.formation.name()].push_back(&r);
+    std::erase_if(byName, [](const auto& e) { return e.second.size() < 2; });
+    for (auto& [name, v] : byName)
+        std::sort(v.begin(), v.end(), [](const RunResult* a, const RunResult* b) { return a->dp > b->dp; });
+    return byName;
+}
+
 }  // namespace
 
 double reductionPercent(double ref, double v) {
@@ -109,17 +120,11 @@ void writeSummaryCsv(const std::string& path, const std::vector<RunResult>& runs
 }
 
 bool writeResolutionCsv(const std::string& path, const std::vector<RunResult>& runs) {
-    // The formations done at two dp or more, their runs finest last.
-    std::map<std::string, std::vector<const RunResult*>> byName;
-    for (const auto& r : runs)
-        if (r.status == "done") byName[r.formation.name()].push_back(&r);
     std::string s = "Formation;Dp [m];Particles;RunUp R [m];RunUpHeld [m];Inundation X [m];ReductionR [%];"
                     "ReductionX [%];RunUpChangeToFinest [%];ReductionRChangeToFinest [points];SolverWall [s];Steps;"
                     "ParticleStepsPerSecond;Card\n";
     bool any = false;
-    for (auto& [name, v] : byName) {
-        if (v.size() < 2) continue;
-        std::sort(v.begin(), v.end(), [](const RunResult* a, const RunResult* b) { return a->dp > b->dp; });
+    for (const auto& [name, v] : doneAtSeveralDp(runs)) {
         const RunResult* fine = v.back();
         const RunResult* fineRef = reference(runs, fine->dp);
         const double fineRed = fineRef ? reductionPercent(fineRef->runUp, fine->runUp) : std::nan("");
@@ -140,15 +145,10 @@ bool writeResolutionCsv(const std::string& path, const std::vector<RunResult>& r
 }
 
 void writeResolutionPlot(const std::string& path, const std::vector<RunResult>& runs) {
-    std::map<std::string, std::vector<const RunResult*>> byName;
-    for (const auto& r : runs)
-        if (r.status == "done") byName[r.formation.name()].push_back(&r);
     ChartPanel ru{"Run-up R against particle spacing", "dp [m]", "R [m]", {}};
     ChartPanel wall{"Solver wall time against particle spacing", "dp [m]", "solver wall [s]", {}};
     size_t k = 0;
-    for (auto& [name, v] : byName) {
-        if (v.size() < 2) continue;
-        std::sort(v.begin(), v.end(), [](const RunResult* a, const RunResult* b) { return a->dp > b->dp; });
+    for (const auto& [name, v] : doneAtSeveralDp(runs)) {
         ChartSeries a{name, {}, {}, chartColour(k)}, w{name, {}, {}, chartColour(k)};
         for (const RunResult* r : v) {
             a.x.push_back(r->dp), a.y.push_back(r->runUp);

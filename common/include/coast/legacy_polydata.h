@@ -13,6 +13,9 @@ struct PolyData {
     std::vector<std::array<double, 3>> points;
     std::vector<std::vector<int>> polygons;
     std::vector<std::pair<std::string, std::vector<int32_t>>> cellInts;  // one value per polygon, in file order
+    // The VTK type each cellInts array is written as: "int" (also for an array past the end of this list),
+    // "unsigned_short" or "unsigned_char" (GenCase's _MkCells.vtk); values must fit it.
+    std::vector<std::string> cellIntTypes;
 
     const std::vector<int32_t>* cellInt(const std::string& name) const {
         for (const auto& [n, v] : cellInts)
@@ -26,8 +29,8 @@ struct PolyData {
 // anything else are refused. FormatError naming the file, the byte offset and what was expected.
 PolyData readLegacyPolyData(const std::string& path);
 
-// Writes POINTS (float), POLYGONS and the cell arrays (the first as SCALARS, the rest in one FIELD) big-endian,
-// byte for byte as GenCase writes its shape files. Atomic.
+// Writes POINTS (float), POLYGONS and the cell arrays (the first as SCALARS, the rest in one FIELD, each as its
+// cellIntTypes type) big-endian, byte for byte as GenCase writes its shape and MkCells files. Atomic.
 void writeLegacyPolyData(const std::string& path, const PolyData& d);
 
 }  // namespace coast
