@@ -1,5 +1,5 @@
-# Run by pvpython (headless): ParaView itself opens our .vtk, .vtp and .pvd files.
-# Usage: pvpython paraview_open.py <file> <points> <array,array,...> [<timesteps>]
+# Run by python3 with ParaView's modules first on PYTHONPATH (scripts/paraview-check), headless: ParaView itself opens our
+# .vtk, .vtp and .pvd files. Usage: python3 paraview_open.py <file> <points> <array,array,...> [<timesteps>]
 import sys
 from paraview.simple import OpenDataFile, UpdatePipeline, servermanager
 
