@@ -12,6 +12,7 @@ add_library(coast_gencase STATIC
   src/draw_box.cpp
   src/draw_sphere.cpp
   src/draw_cylinder.cpp
+  src/free_particles.cpp
   src/face_mask.cpp
   src/triangle_mesh.cpp
   src/ply_reader.cpp

@@ -103,7 +103,8 @@ std::unique_ptr<GeneratedRun> generateCase(const std::string& defFile, const std
     g.appName = opt.appName;
     g.date = opt.date;
     g.def = def.get();
-    g.particles = assembleParticles(grid, def->mkconfig, types, def->constants, maxSteps);
+    settleFreeParticles(grid, state.freeParticles);
+    g.particles = assembleParticles(grid, def->mkconfig, types, def->constants, maxSteps, state.freeParticles);
     applyOrientations(g.particles, readOrientations(def->reader().requireChild(def->casedef(), "mkconfig"), def->reader()), l);
     if (g.particles.size() == 0) def->reader().fail(def->commands(), "the case has no particles");
     // GenCase accepts a case without fluid (bodies for a coupled solver): the automatic depth is then 0.

@@ -52,6 +52,10 @@ void CommandRunner::run(const XMLElement* e, int depth) {
     const std::string n = e->Name();
     if ((n == "fillbox" || n == "fillpoint" || n == "drawpoint" || n == "drawpoints") && !s_.drawPoints)
         r_.fail(e, "<" + n + "> under <setactive drawpoints=\"0\"> is not supported by gencase");
+    static const std::set<std::string> freeDrawable = {"drawcylinder"};
+    if (s_.freeDraw && (n.rfind("draw", 0) == 0 || n.rfind("fill", 0) == 0) && !freeDrawable.count(n))
+        r_.fail(e, "<" + n + "> under <setfrdrawmode auto=\"true\">: free drawing is supported by gencase for drawcylinder "
+                   "only (a 2-D disc)");
     if (n == "setdrawmode") setDrawMode(e);
     else if (n == "setshapemode") setShapeMode(e);
     else if (n == "setmkfluid") setMk(e, true);
@@ -72,6 +76,7 @@ void CommandRunner::run(const XMLElement* e, int depth) {
         }
     }
     else if (n == "setactive") setActive(e);
+    else if (n == "setfrdrawmode") setFreeDrawMode(e);
     else if (n == "setnormalinvert") s_.normalInvert = r_.boolean(e, "invert", true);
     else if (n == "resetdraw") resetDraw(e);
     else if (n == "drawbox") drawShape(e, drawBox);
@@ -145,10 +150,12 @@ void CommandRunner::drawShape(const XMLElement* e, void (*draw)(const XMLElement
         draw(e, r_, s_, g_);
     } else {
         BigVector<PointLabel> kept = g_.labels();
+        const size_t freeKept = s_.freeParticles.size();
         g_.muted = true;
         draw(e, r_, s_, g_);
         g_.muted = false;
         g_.labels() = std::move(kept);
+        s_.freeParticles.resize(freeKept);
     }
     if (!s_.normalInvert) return;
     for (auto [c, first] : {std::pair{&s_.shapesDp, firstDp}, std::pair{&s_.shapesReal, firstReal}}) {
@@ -158,6 +165,13 @@ void CommandRunner::drawShape(const XMLElement* e, void (*draw)(const XMLElement
 }
 
 // <setactive drawpoints="0|1" drawshapes="0|1"/>: each left out keeps its current value.
+// <setfrdrawmode auto="true|false|#expression">: the shapes after it are drawn with free particles.
+void CommandRunner::setFreeDrawMode(const XMLElement* e) {
+    r_.onlyAttributes(e, {"auto"});
+    const std::string v = r_.text(e, "auto");
+    s_.freeDraw = !v.empty() && v[0] == '#' ? r_.number(e, "auto") != 0 : r_.boolean(e, "auto", false);
+}
+
 void CommandRunner::setActive(const XMLElement* e) {
     r_.onlyAttributes(e, {"drawpoints", "drawshapes"});
     s_.drawPoints = r_.boolean(e, "drawpoints", s_.drawPoints);

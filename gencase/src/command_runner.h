@@ -32,6 +32,7 @@ private:
     void drawShape(const tinyxml2::XMLElement* e,
                    void (*draw)(const tinyxml2::XMLElement*, DefReader&, DrawState&, PointGrid&));
     void setActive(const tinyxml2::XMLElement* e);
+    void setFreeDrawMode(const tinyxml2::XMLElement* e);
     void resetDraw(const tinyxml2::XMLElement* e);
 
     const tinyxml2::XMLElement* commands_;

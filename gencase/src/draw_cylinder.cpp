@@ -58,6 +58,22 @@ void drawTurnedCylinder(const Double3& p1, const Double3& p2, double radius, con
             }
 }
 
+// <setfrdrawmode auto="true">: the disc of a 2-D case's cylinder across the plane, as free particles.
+void drawFreeCylinder(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g, const Double3& a1, const Double3& a2,
+                      double radius, const CylinderMask& mask, int axis) {
+    const Lattice& l = g.lattice();
+    if (!l.data2d || axis != 1)
+        r.fail(e, "free drawing (setfrdrawmode) of a cylinder is supported by gencase only in a 2-D case with the axis along y");
+    if ((s.mode != DrawMode::Full && s.mode != DrawMode::Solid) || mask.any())
+        r.fail(e, "free drawing (setfrdrawmode) of a cylinder is supported by gencase only as a whole disc (draw mode full or "
+                  "solid, no mask)");
+    if (isFluid(*s.label))
+        r.fail(e, "free drawing (setfrdrawmode) of fluid is not supported by gencase (only boundary mk)");
+    recordMeshShape([&](bool) { return cylinderSurface(a1, a2, radius, mask); }, s);
+    if (isVoid(*s.label)) return;
+    drawFreeDisc2D(a1[0], l.pointMin[1], a1[2], radius, *s.label, g, s.freeParticles);
+}
+
 }  // namespace
 
 void drawCylinder(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g) {
@@ -80,6 +96,10 @@ void drawCylinder(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g)
     int axis = -1, differing = 0;
     for (int a = 0; a < 3; ++a)
         if (a1[a] != a2[a]) { axis = a; ++differing; }
+    if (s.freeDraw) {
+        drawFreeCylinder(e, r, s, g, a1, a2, radius, mask, differing == 1 ? axis : -1);
+        return;
+    }
     if (differing != 1) {
         if (differing == 0) r.fail(e, "the two points of the cylinder coincide");
         r.warn(e, "cylinder axis not along x, y or z: points decided by distance to the axis (not verified against GenCase)");

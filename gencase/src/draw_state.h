@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "free_particles.h"
 #include "point_label.h"
 #include "shape_collector.h"
 #include "transform.h"
@@ -28,6 +29,9 @@ struct DrawState {
     // <setactive drawpoints drawshapes>: shapes may be drawn for their outline only (mDBC geometry).
     bool drawPoints = true, drawShapes = true;
     bool normalInvert = false;  // <setnormalinvert>: recorded polygons turned to face inwards
+    // <setfrdrawmode auto="true">: shapes give particles off the lattice (only 2-D cylinders so far).
+    bool freeDraw = false;
+    std::vector<FreeParticle> freeParticles;
 
     // Global mk of the current label (for VTK shapes); -1 for void.
     int currentMk() const {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace coast::gencase {
 
@@ -30,7 +32,7 @@ void columnDepths(const PointLabel* column, int64_t nz, const uint8_t* walkable,
 }
 
 ParticleSet assembleParticles(const PointGrid& g, const MkConfig& mk, const BoundTypes& types, const ConstantsDef& c,
-                              int64_t& maxDepthSteps) {
+                              int64_t& maxDepthSteps, const std::vector<FreeParticle>& free) {
     const Lattice& l = g.lattice();
     const auto& labels = g.labels();
     // The lattice is cut into slabs of x planes, counted and then filled in parallel: each slab's
@@ -54,18 +56,27 @@ ParticleSet assembleParticles(const PointGrid& g, const MkConfig& mk, const Boun
     std::vector<uint64_t> perLabel(65536, 0);
     for (const auto& cnt : slabCount)
         for (uint32_t v = 0; v < 65536; ++v) perLabel[v] += cnt[v];
+    std::vector<uint64_t> freeOf(65536, 0);
+    for (const auto& f : free) freeOf[f.label]++;
+    for (uint32_t v = 1; v < 65536; ++v)
+        if (freeOf[v] && perLabel[v]) {
+            const PointLabel lab = static_cast<PointLabel>(v);
+            throw std::runtime_error("mk " + std::to_string(mkTypeOf(lab) + mk.mkBoundFirst()) +
+                                     " has free particles (setfrdrawmode) and lattice points: GenCase's order of the two "
+                                     "in one block is not known, so gencase refuses it");
+        }
 
     struct Pending { MkBlock block; PointLabel label; int copies; };
     std::vector<Pending> pend;
     for (uint32_t v = 1; v < 65536; ++v) {
-        if (!perLabel[v]) continue;
+        if (!perLabel[v] && !freeOf[v]) continue;
         PointLabel lab = static_cast<PointLabel>(v);
         MkBlock b;
         b.mkType = mkTypeOf(lab);
         b.type = isFluid(lab) ? ParticleType::Fluid : types.typeOf(b.mkType);
         b.mk = b.mkType + (isFluid(lab) ? mk.mkFluidFirst() : mk.mkBoundFirst());
-        int copies = (isFluid(lab) ? c.latticeFluid : c.latticeBound) == 2 ? 2 : 1;
-        b.count = static_cast<uint32_t>(perLabel[v] * copies);
+        int copies = (isFluid(lab) ? c.latticeFluid : c.latticeBound) == 2 && !freeOf[v] ? 2 : 1;
+        b.count = static_cast<uint32_t>(perLabel[v] * copies + freeOf[v]);
         pend.push_back({b, lab, copies});
     }
     std::sort(pend.begin(), pend.end(), [](const Pending& a, const Pending& b) {
@@ -144,6 +155,17 @@ ParticleSet assembleParticles(const PointGrid& g, const MkConfig& mk, const Boun
         }
     }
     maxDepthSteps = maxSteps;
+    Double3 freeMin{big, big, big}, freeMax{-big, -big, -big};
+    for (const auto& f : free) {  // their blocks hold nothing else: they follow each other from its start
+        const uint64_t at = next[f.label]++;
+        s.depth[at] = -1;
+        s.rhop[at] = rhop0;
+        for (int a = 0; a < 3; ++a) {
+            s.posd[at * 3 + a] = f.pos[a];
+            freeMin[a] = std::min(freeMin[a], f.pos[a]);
+            freeMax[a] = std::max(freeMax[a], f.pos[a]);
+        }
+    }
     // Slab extremes folded in slab order, as the sequential walk meets them.
     s.posMin = {big, big, big};
     s.posMax = {-big, -big, -big};
@@ -152,6 +174,7 @@ ParticleSet assembleParticles(const PointGrid& g, const MkConfig& mk, const Boun
             s.posMin[a] = std::min(s.posMin[a], slabMin[sl][a]);
             s.posMax[a] = std::max(s.posMax[a], slabMax[sl][a]);
         }
+    for (int a = 0; a < 3; ++a) s.posMin[a] = std::min(s.posMin[a], freeMin[a]), s.posMax[a] = std::max(s.posMax[a], freeMax[a]);
     if (total == 0) s.posMin = s.posMax = Double3{};
     return s;
 }

@@ -6,6 +6,7 @@
 #include "bound_types.h"
 #include "case_definition.h"
 #include "coast/particle_blocks.h"
+#include "free_particles.h"
 #include "point_grid.h"
 
 namespace coast::gencase {
@@ -24,8 +25,10 @@ struct ParticleSet {
 // Builds blocks (fixed, moving, floating, fluid; ascending mk inside a type; empty ones omitted) and
 // places each block's points in lattice order (x, then y, then z fastest), with the water depth of each
 // fluid particle. Densities are left at rhop0. maxDepthSteps receives the deepest column (for hswl).
+// Free particles (settled, in their order) fill the blocks of their labels, which hold no lattice point.
 ParticleSet assembleParticles(const PointGrid& g, const MkConfig& mk, const BoundTypes& types,
-                              const ConstantsDef& c, int64_t& maxDepthSteps);
+                              const ConstantsDef& c, int64_t& maxDepthSteps,
+                              const std::vector<FreeParticle>& free = {});
 
 // Depth in lattice steps of each fluid point of one lattice column (z upwards), −1 elsewhere.
 // rhopgradient 2: walk up through fluid and floating points; a fixed or moving point ends the column at

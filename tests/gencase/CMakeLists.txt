@@ -14,6 +14,7 @@ add_executable(gencase_tests
   lattice_rules_test.cpp
   bad_input_test.cpp
   round_shapes_test.cpp
+  free_draw_test.cpp
   motion_floating_test.cpp
   floating_forms_test.cpp
   mesh_shapes_test.cpp

@@ -1,6 +1,8 @@
 #include "corpus_compare.h"
 
+#include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <cstdlib>
 #include <array>
 #include <cmath>
@@ -307,6 +309,75 @@ std::string positionDifferences(const CorpusCase& c, const fs::path& scratch, si
     list("ours", ours, theirs);
     list("GenCase's", theirs, ours);
     return s.str();
+}
+
+}  // namespace coast::gencase::test
+
+namespace coast::gencase::test {
+
+OrderOnlyResult compareIgnoringOrder(const CorpusCase& c, const fs::path& scratch, bool withNormals) {
+    OrderOnlyResult res;
+    const fs::path refBi4 = scratch / "reference_order.bi4";
+    const std::string cmd = "xz -dc '" + (c.dir / (c.name + ".bi4.xz")).string() + "' > '" + refBi4.string() + "'";
+    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("xz failed: " + cmd);
+    const fs::path oursPath = scratch / "out" / (c.name + ".bi4");
+    auto ours = bi4::Reader::open(oursPath.string());
+    auto theirs = bi4::Reader::open(refBi4.string());
+    PartDataFile of = PartDataFile::open(oursPath.string()), tf = PartDataFile::open(refBi4.string());
+    if (of.count() != tf.count()) {
+        res.difference = "Case.bi4 holds " + std::to_string(of.count()) + " particles, GenCase's " + std::to_string(tf.count());
+        return res;
+    }
+    const size_t n = size_t(of.count());
+    // Each particle as the bit patterns of its position, velocity, density and normal (when written).
+    using Row = std::array<uint64_t, 10>;
+    auto rows = [&](const PartDataFile& f, const bi4::Reader& r) {
+        std::vector<double> pos(3 * n);
+        f.readPos(std::span<double>(pos));
+        const auto vel = readAll<float>(f, 3, &PartDataFile::readVel);
+        const auto rhop = readAll<float>(f, 1, &PartDataFile::readRhop);
+        std::vector<uint32_t> nor;
+        if (const bi4::Array* a = r.file().root().children.at(0).findArray("BoundNor"); a && withNormals) {
+            nor.resize(3 * a->count);
+            r.readArray(*a, nor.data(), nor.size() * 4);
+        }
+        std::vector<Row> out(n);
+        for (size_t i = 0; i < n; ++i) {
+            Row& w = out[i];
+            for (int a = 0; a < 3; ++a) std::memcpy(&w[a], &pos[3 * i + a], 8);
+            for (int a = 0; a < 3; ++a) { uint32_t b; std::memcpy(&b, &vel[3 * i + a], 4); w[3 + a] = b; }
+            uint32_t b;
+            std::memcpy(&b, &rhop[i], 4);
+            w[6] = b;
+            for (int a = 0; a < 3; ++a) w[7 + a] = 3 * i + a < nor.size() ? nor[3 * i + a] : 0xffffffffffull;
+        }
+        return std::pair{out, pos};
+    };
+    auto [ro, po] = rows(of, ours);
+    auto [rt, pt] = rows(tf, theirs);
+    // The blocks of our Case.xml: a particle may move only inside its block.
+    tinyxml2::XMLDocument doc;
+    doc.LoadFile((scratch / "out" / (c.name + ".xml")).string().c_str());
+    const tinyxml2::XMLElement* ps = doc.FirstChildElement("case")->FirstChildElement("execution")->FirstChildElement("particles");
+    for (const tinyxml2::XMLElement* b = ps->FirstChildElement(); b; b = b->NextSiblingElement()) {
+        if (!b->Attribute("mk")) continue;
+        const size_t begin = b->UnsignedAttribute("begin"), count = b->UnsignedAttribute("count");
+        if (begin + count > n) { res.difference = "a block beyond the particles"; return res; }
+        std::vector<Row> a(ro.begin() + long(begin), ro.begin() + long(begin + count));
+        std::vector<Row> t(rt.begin() + long(begin), rt.begin() + long(begin + count));
+        std::sort(a.begin(), a.end());
+        std::sort(t.begin(), t.end());
+        if (a != t) {
+            res.difference = "mk " + std::to_string(b->IntAttribute("mk")) + " holds other particles than GenCase's";
+            return res;
+        }
+    }
+    for (size_t i = 0; i < n; ++i) {
+        if (ro[i] != rt[i]) ++res.moved;
+        for (int a = 0; a < 3; ++a) res.maxShift[a] = std::max(res.maxShift[a], std::fabs(po[3 * i + a] - pt[3 * i + a]));
+    }
+    res.sameSet = true;
+    return res;
 }
 
 }  // namespace coast::gencase::test

@@ -2,6 +2,7 @@
 // Runs gencase on one of DualSPHysics's example cases (../shared/reference/gencase_examples) and compares what
 // it writes with the real GenCase's outputs beside the definition: blocks, Case.bi4 values and arrays, and the
 // Case.xml sections the solver reads.
+#include <array>
 #include <filesystem>
 #include <ostream>
 #include <string>
@@ -42,5 +43,17 @@ namespace coast::gencase::test {
 // For working on a case: the particles of each mk that only one of the two outputs has (positions), at most
 // `limit` a side, after runCorpusCase has written ours into scratch.
 std::string positionDifferences(const CorpusCase& c, const std::filesystem::path& scratch, size_t limit = 40);
+
+// The same particles as GenCase's, perhaps in another order inside their blocks: every block holds the same
+// (position, velocity, density, normal) bit patterns. moved counts the particles not where GenCase has them;
+// maxShift is the largest |ours - GenCase's| per axis of the particle with the same id.
+struct OrderOnlyResult {
+    bool sameSet = false;
+    std::string difference;
+    size_t moved = 0;
+    std::array<double, 3> maxShift{};
+};
+// withNormals false leaves BoundNor out of the comparison.
+OrderOnlyResult compareIgnoringOrder(const CorpusCase& c, const std::filesystem::path& scratch, bool withNormals = true);
 
 }  // namespace coast::gencase::test

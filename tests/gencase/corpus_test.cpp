@@ -46,8 +46,27 @@ const std::map<std::string, std::string>& casesKnownToDiffer() {
         {"chrono_08_CaseWaterMill", "densities of rhopgradient 3 with floating bodies"},
         {"moordyn_01_Case1Mooring1Box", "157 densities of rhopgradient 3 by one float ulp"},
         {"moordyn_01_Case2Moorings2Boxes", "157 densities of rhopgradient 3 by one float ulp"},
+        {"mdbc_05_CaseFlowFrCylinder_Re200", "its 1,299 free particles are GenCase's to the bit, ordered by x; GenCase's "
+                                             "order swaps those under 0.04 dp apart in x (GenCaseFreeParticles)"},
+        {"flexstruc_02_CaseTurekHronFSI2_DBC", "its 1,131 free particles are GenCase's to the bit, ordered by x; GenCase's "
+                                               "order swaps those under 0.04 dp apart in x (GenCaseFreeParticles); BoundNor "
+                                               "of 367 of 12,830 particles by up to 8e-8 (12 tank ends 3e-8 instead of 0)"},
     };
     return m;
+}
+
+// "Total particles: 209,063 (…" of GenCase's log, for the cases index.csv gives no count; 0 when absent.
+long long loggedParticles(const CorpusCase& c) {
+    std::ifstream f(c.dir / "gencase_stdout.log");
+    std::string line;
+    std::smatch m;
+    while (std::getline(f, line))
+        if (std::regex_search(line, m, std::regex(R"(^Total particles: ([0-9,]+))"))) {
+            std::string d = m[1];
+            d.erase(std::remove(d.begin(), d.end(), ','), d.end());
+            return std::stoll(d);
+        }
+    return 0;
 }
 
 class GenCaseCorpus : public ::testing::TestWithParam<CorpusCase> {};
@@ -63,8 +82,9 @@ TEST_P(GenCaseCorpus, SameAsGenCaseOrRefusedWithItsLine) {
     }
     if (auto known = casesKnownToDiffer().find(c.name); known != casesKnownToDiffer().end()) {
         EXPECT_FALSE(r.particlesSame && r.xmlSame) << c.name << " now matches GenCase: list it as the same";
-        ASSERT_GT(c.genCaseParticles, 0);
-        EXPECT_NEAR(double(r.particles), double(c.genCaseParticles), 0.01 * double(c.genCaseParticles)) << c.name;
+        const double theirs = c.genCaseParticles > 0 ? double(c.genCaseParticles) : double(loggedParticles(c));
+        ASSERT_GT(theirs, 0) << c.name << ": no particle count in index.csv or GenCase's log";
+        EXPECT_NEAR(double(r.particles), theirs, 0.01 * theirs) << c.name;
         std::cout << "[ KNOWN    ] " << c.name << " differs: " << known->second << " (" << r.difference << ")\n";
         return;
     }
@@ -77,6 +97,35 @@ INSTANTIATE_TEST_SUITE_P(Examples, GenCaseCorpus, ::testing::ValuesIn(corpusCase
                          [](const ::testing::TestParamInfo<CorpusCase>& info) { return info.param.name; });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(GenCaseCorpus);  // the corpus is absent: nothing to run
 
+// <setfrdrawmode auto="true"> cylinders: every particle of GenCase's (position, velocity, density and, for mdbc_05,
+// normal, bit for bit) in the same block, and ids that follow x as GenCase's do to within 0.04 dp (its order is not
+// pinned). flexstruc_02's normals come from its geometry's polygons and differ apart from the free particles.
+TEST(GenCaseFreeParticles, SameParticlesAsGenCaseInNearlyItsOrder) {
+    COAST_REQUIRE_REFERENCE();
+    struct Expect { double dp; bool normals; };
+    const std::map<std::string, Expect> dpOf = {{"mdbc_05_CaseFlowFrCylinder_Re200", {0.005, true}},
+                                                {"flexstruc_02_CaseTurekHronFSI2_DBC", {0.0025, false}}};
+    int seen = 0;
+    for (const CorpusCase& c : corpusCases()) {
+        auto dp = dpOf.find(c.name);
+        if (dp == dpOf.end()) continue;
+        ++seen;
+        const fs::path scratch = coast::test::scratchDir("gencase_free_" + c.name);
+        CorpusResult r = runCorpusCase(c, scratch);
+        ASSERT_TRUE(r.generated) << c.name << ": " << r.error;
+        EXPECT_TRUE(r.xmlSame) << c.name << ": " << r.difference;
+        EXPECT_FALSE(r.particlesSame) << c.name << " now matches GenCase in order too: list it as the same";
+        const OrderOnlyResult o = compareIgnoringOrder(c, scratch, dp->second.normals);
+        EXPECT_TRUE(o.sameSet) << c.name << ": " << o.difference;
+        EXPECT_GT(o.moved, 0u) << c.name;
+        EXPECT_LT(o.maxShift[0], 0.04 * dp->second.dp) << c.name;
+        EXPECT_EQ(o.maxShift[1], 0.0) << c.name;
+        std::cout << "[ FREE     ] " << c.name << ": " << o.moved << " particles in another place, x at most "
+                  << o.maxShift[0] / dp->second.dp << " dp from GenCase's\n";
+    }
+    EXPECT_EQ(seen, 2) << "the corpus lacks a free-particle case";
+}
+
 // GenCase's log names the polygon count of the _MkCells.vtk it writes with -save:all ("shapes:1,817"): ours
 // must have as many, but for these cases (all but main_11 with particles that already differ, above).
 const std::map<std::string, std::string>& mkCellsKnownToDiffer() {
@@ -87,6 +136,8 @@ const std::map<std::string, std::string>& mkCellsKnownToDiffer() {
         {"inletoutlet_07_CaseCurrentHull", "its VTK hull's particles differ"},
         {"main_13_CasePump", "its VTK pump surfaces' particles differ"},
         {"main_11_CaseFloating", "GenCase 40 quads, ours 39,745: its particles lie off one lattice (x at 0, 1/4, 1/2 dp)"},
+        {"flexstruc_02_CaseTurekHronFSI2_DBC", "GenCase 80 quads, ours 278: free particles (setfrdrawmode) have no lattice "
+                                               "cell; ours outline the disc they clear, GenCase's rule for them is not known"},
     };
     return m;
 }
