@@ -52,10 +52,10 @@ void CommandRunner::run(const XMLElement* e, int depth) {
     const std::string n = e->Name();
     if ((n == "fillbox" || n == "fillpoint" || n == "drawpoint" || n == "drawpoints") && !s_.drawPoints)
         r_.fail(e, "<" + n + "> under <setactive drawpoints=\"0\"> is not supported by gencase");
-    static const std::set<std::string> freeDrawable = {"drawcylinder"};
+    static const std::set<std::string> freeDrawable = {"drawcylinder", "drawextrude"};
     if (s_.freeDraw && (n.rfind("draw", 0) == 0 || n.rfind("fill", 0) == 0) && !freeDrawable.count(n))
         r_.fail(e, "<" + n + "> under <setfrdrawmode auto=\"true\">: free drawing is supported by gencase for drawcylinder "
-                   "only (a 2-D disc)");
+                   "(a 2-D disc) and drawextrude (a 2-D line) only");
     if (n == "setdrawmode") setDrawMode(e);
     else if (n == "setshapemode") setShapeMode(e);
     else if (n == "setmkfluid") setMk(e, true);
@@ -143,8 +143,9 @@ void CommandRunner::run(const XMLElement* e, int depth) {
 // A draw command under the <setactive>/<setnormalinvert> settings: with drawpoints="0" the lattice is left as it was
 // (only the outline is recorded); under inverted normals the new polygons are marked so (vertex order kept).
 void CommandRunner::drawShape(const XMLElement* e, void (*draw)(const XMLElement*, DefReader&, DrawState&, PointGrid&)) {
-    if (const XMLElement* l = DefReader::child(e, "layers"); l && std::string(e->Name()) != "drawbox")
-        r_.fail(l, std::string("<layers> of <") + e->Name() + "> is not supported by gencase (only drawbox's)");
+    if (const XMLElement* l = DefReader::child(e, "layers"); l && std::string(e->Name()) != "drawbox" &&
+                                                              std::string(e->Name()) != "drawextrude")
+        r_.fail(l, std::string("<layers> of <") + e->Name() + "> is not supported by gencase (only drawbox's and drawextrude's)");
     const size_t firstDp = s_.shapesDp.polygons.size(), firstReal = s_.shapesReal.polygons.size();
     if (s_.drawPoints) {
         draw(e, r_, s_, g_);

@@ -48,6 +48,8 @@ const std::map<std::string, std::string>& casesKnownToDiffer() {
         {"moordyn_01_Case2Moorings2Boxes", "157 densities of rhopgradient 3 by one float ulp"},
         {"mdbc_05_CaseFlowFrCylinder_Re200", "its 1,299 free particles are GenCase's to the bit, ordered by x; GenCase's "
                                              "order swaps those under 0.04 dp apart in x (GenCaseFreeParticles)"},
+        {"mdbc_06_CaseWaveTank", "its 1,659 free particles (3 layers of a line) and their normals are GenCase's to the bit, "
+                                 "ordered by x; GenCase's order differs from x by up to 0.2 dp (GenCaseFreeParticles)"},
         {"flexstruc_02_CaseTurekHronFSI2_DBC", "its 1,131 free particles are GenCase's to the bit, ordered by x; GenCase's "
                                                "order swaps those under 0.04 dp apart in x (GenCaseFreeParticles); BoundNor "
                                                "of 367 of 12,830 particles by up to 8e-8 (12 tank ends 3e-8 instead of 0)"},
@@ -97,14 +99,16 @@ INSTANTIATE_TEST_SUITE_P(Examples, GenCaseCorpus, ::testing::ValuesIn(corpusCase
                          [](const ::testing::TestParamInfo<CorpusCase>& info) { return info.param.name; });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(GenCaseCorpus);  // the corpus is absent: nothing to run
 
-// <setfrdrawmode auto="true"> cylinders: every particle of GenCase's (position, velocity, density and, for mdbc_05,
-// normal, bit for bit) in the same block, and ids that follow x as GenCase's do to within 0.04 dp (its order is not
-// pinned). flexstruc_02's normals come from its geometry's polygons and differ apart from the free particles.
+// <setfrdrawmode auto="true"> (2-D discs and layered lines): every particle of GenCase's (position, velocity, density
+// and, but for flexstruc_02, normal, bit for bit) in the same block, with ids that follow x where GenCase's order
+// is within 0.04 dp of x (discs) or 0.2 dp (mdbc_06's layers): its order is not pinned. flexstruc_02's normals come
+// from its geometry's polygons and differ apart from the free particles.
 TEST(GenCaseFreeParticles, SameParticlesAsGenCaseInNearlyItsOrder) {
     COAST_REQUIRE_REFERENCE();
-    struct Expect { double dp; bool normals; };
-    const std::map<std::string, Expect> dpOf = {{"mdbc_05_CaseFlowFrCylinder_Re200", {0.005, true}},
-                                                {"flexstruc_02_CaseTurekHronFSI2_DBC", {0.0025, false}}};
+    struct Expect { double dp; bool normals; double maxShiftDp; };
+    const std::map<std::string, Expect> dpOf = {{"mdbc_05_CaseFlowFrCylinder_Re200", {0.005, true, 0.04}},
+                                                {"flexstruc_02_CaseTurekHronFSI2_DBC", {0.0025, false, 0.04}},
+                                                {"mdbc_06_CaseWaveTank", {0.03, true, 0.2}}};
     int seen = 0;
     for (const CorpusCase& c : corpusCases()) {
         auto dp = dpOf.find(c.name);
@@ -118,12 +122,12 @@ TEST(GenCaseFreeParticles, SameParticlesAsGenCaseInNearlyItsOrder) {
         const OrderOnlyResult o = compareIgnoringOrder(c, scratch, dp->second.normals);
         EXPECT_TRUE(o.sameSet) << c.name << ": " << o.difference;
         EXPECT_GT(o.moved, 0u) << c.name;
-        EXPECT_LT(o.maxShift[0], 0.04 * dp->second.dp) << c.name;
+        EXPECT_LT(o.maxShift[0], dp->second.maxShiftDp * dp->second.dp) << c.name;
         EXPECT_EQ(o.maxShift[1], 0.0) << c.name;
         std::cout << "[ FREE     ] " << c.name << ": " << o.moved << " particles in another place, x at most "
                   << o.maxShift[0] / dp->second.dp << " dp from GenCase's\n";
     }
-    EXPECT_EQ(seen, 2) << "the corpus lacks a free-particle case";
+    EXPECT_EQ(seen, 3) << "the corpus lacks a free-particle case";
 }
 
 // GenCase's log names the polygon count of the _MkCells.vtk it writes with -save:all ("shapes:1,817"): ours
@@ -138,6 +142,7 @@ const std::map<std::string, std::string>& mkCellsKnownToDiffer() {
         {"main_11_CaseFloating", "GenCase 40 quads, ours 39,745: its particles lie off one lattice (x at 0, 1/4, 1/2 dp)"},
         {"flexstruc_02_CaseTurekHronFSI2_DBC", "GenCase 80 quads, ours 278: free particles (setfrdrawmode) have no lattice "
                                                "cell; ours outline the disc they clear, GenCase's rule for them is not known"},
+        {"mdbc_06_CaseWaveTank", "GenCase 59 quads, ours 72: free particles (setfrdrawmode), as flexstruc_02"},
     };
     return m;
 }

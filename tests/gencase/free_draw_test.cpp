@@ -103,6 +103,64 @@ TEST(FreeDraw, ALaterShapeDropsTheFreeParticlesWithinThreeQuartersDpOfItsPoints)
         EXPECT_EQ(std::count_if(got.begin(), got.end(), [&](const auto& g) { return near(g, e); }), 1);
 }
 
+// A 2-D valley (-0.8, 0.8) → (0, 0) → (0.8, 0.8) with layers 0, −1, −2 drawn free (outwards), water filled in it.
+const char* kValley = R"(<setdrawmode mode="full" /><setmkbound mk="0" /><setfrdrawmode auto="true" />
+    <drawextrude closed="false"><extrude x="0" y="2" z="0" />
+        <point x="-0.8" y="-1" z="0.8" /><point x="0" y="-1" z="0" /><point x="0.8" y="-1" z="0.8" />
+        <layers vdp="0,-1,-2" /></drawextrude>
+    <setfrdrawmode auto="false" />)";
+
+double valleyZ(double x) { return std::fabs(x); }
+// Distance to the line of the valley's side the point is on (x < 0 the left side; a layer's corner, at x = 0, lies
+// k dp from both).
+double distanceToValley(double x, double z) {
+    return std::fabs((x < 0 ? 1.0 : -1.0) * x + z) / std::sqrt(2.0);
+}
+
+TEST(FreeDraw, LayersOfALineAreItsOffsetsWithTheLineStepCount) {
+    Output o = generate("free_valley", std::string(kValley) + R"(<setmkfluid mk="0" />
+        <fillbox x="0" y="0" z="0.3"><modefill>void</modefill><point x="-1" y="-1" z="-1" /><size x="2" y="2" z="1.5" /></fillbox>)",
+                        "", "0.1", kMin, kMax);
+    const auto bed = boundPoints(o);
+    // Per layer: each side ceil(1.1314/0.1) = 12 steps, the corner once: 25 particles.
+    ASSERT_EQ(bed.size(), 3u * 25);
+    int perLayer[3] = {0, 0, 0};
+    for (const auto& p : bed) {
+        const double d = distanceToValley(p[0], p[1]) / kDp;
+        const int k = static_cast<int>(std::lround(d));
+        ASSERT_LE(k, 2);
+        EXPECT_NEAR(d, k, 1e-9) << p[0] << ", " << p[1];
+        EXPECT_LE(p[1], valleyZ(p[0]) + 1e-9) << p[0] << ", " << p[1];                // on or below the line
+        perLayer[k]++;
+    }
+    EXPECT_EQ(perLayer[0], 25);
+    EXPECT_EQ(perLayer[1], 25);
+    EXPECT_EQ(perLayer[2], 25);
+    // Water: in the valley only (the fill stopped at the free particles), never within 0.75 dp of one.
+    size_t fluid = 0;
+    for (size_t i = 0; i < o.size(); ++i) {
+        if (o.xml.particles().blocks.findById(uint32_t(i))->type != ParticleType::Fluid) continue;
+        ++fluid;
+        const double x = o.pos[3 * i], z = o.pos[3 * i + 2];
+        EXPECT_GT(z, valleyZ(x)) << x << ", " << z;
+        for (const auto& p : bed) EXPECT_GE(std::hypot(x - p[0], z - p[1]), 0.75 * kDp - 1e-12) << x << ", " << z;
+    }
+    // ... and everywhere in it below z = 0.4 that is clear of the bed (the fill went round no gap).
+    size_t clearBelow04 = 0, fluidBelow04 = 0;
+    for (int i = 0; i <= 20; ++i)
+        for (int k = 0; k <= 14; ++k) {
+            const double x = -1 + i * kDp, z = -1 + k * kDp;
+            bool clear = z > valleyZ(x) + 1e-9;
+            for (const auto& p : bed) clear = clear && std::hypot(x - p[0], z - p[1]) >= 0.75 * kDp;
+            clearBelow04 += clear;
+        }
+    for (size_t i = 0; i < o.size(); ++i)
+        fluidBelow04 += o.xml.particles().blocks.findById(uint32_t(i))->type == ParticleType::Fluid && o.pos[3 * i + 2] < 0.4 + 1e-9;
+    EXPECT_GT(clearBelow04, 3u);
+    EXPECT_EQ(fluidBelow04, clearBelow04);
+    EXPECT_GE(fluid, fluidBelow04);
+}
+
 RunResult runDef(const std::string& name, const std::string& xml) {
     const fs::path dir = coast::test::scratchDir("gencase_free_bad_" + name);
     return runGenCase({writeDef(dir, name + "_Def.xml", xml).string(), (dir / "out" / name).string()});
@@ -116,6 +174,7 @@ TEST(FreeDraw, WhatGencaseCannotDrawFreeIsRefusedWithItsLine) {
     EXPECT_NE(box.rc, 0);
     EXPECT_NE(box.err.find("free_box_Def.xml:"), std::string::npos) << box.err;
     EXPECT_NE(box.err.find("<drawbox> under <setfrdrawmode"), std::string::npos) << box.err;
+    EXPECT_NE(box.err.find("drawcylinder (a 2-D disc) and drawextrude (a 2-D line) only"), std::string::npos) << box.err;
     // A 3-D cylinder.
     auto threeD = runDef("free_3d", defXml(R"(<setmkbound mk="0" /><setfrdrawmode auto="true" />
         <drawcylinder radius="0.3"><point x="0.5" y="0" z="0.5" /><point x="0.5" y="1" z="0.5" /></drawcylinder>)"));
@@ -134,6 +193,17 @@ TEST(FreeDraw, WhatGencaseCannotDrawFreeIsRefusedWithItsLine) {
     EXPECT_NE(word.err.find("expected true or false, got 'maybe'"), std::string::npos) << word.err;
     auto attr = runDef("free_attr", defXml(R"(<setfrdrawmode auto="true" mode="x" />)", "", "0.1", kMin, kMax));
     EXPECT_NE(attr.rc, 0);
+    // Layers of a line drawn on the lattice, and a closed line drawn free.
+    auto latticeLayers = runDef("free_latlayers", defXml(R"(<setmkbound mk="0" />
+        <drawextrude closed="false"><extrude x="0" y="2" z="0" /><point x="-0.5" y="-1" z="0" /><point x="0.5" y="-1" z="0" />
+        <layers vdp="0,-1" /></drawextrude>)", "", "0.1", kMin, kMax));
+    EXPECT_NE(latticeLayers.rc, 0);
+    EXPECT_NE(latticeLayers.err.find("supported by gencase only for shapes"), std::string::npos) << latticeLayers.err;
+    auto closed = runDef("free_closed", defXml(R"(<setmkbound mk="0" /><setfrdrawmode auto="true" />
+        <drawextrude closed="true"><extrude x="0" y="2" z="0" /><point x="-0.5" y="-1" z="0" /><point x="0.5" y="-1" z="0" />
+        <point x="0" y="-1" z="0.5" /></drawextrude>)", "", "0.1", kMin, kMax));
+    EXPECT_NE(closed.rc, 0);
+    EXPECT_NE(closed.err.find("only open"), std::string::npos) << closed.err;
     // Free particles and lattice points in one mk: GenCase's order of the two is not known.
     auto mixed = runDef("free_mixed", defXml(commands(R"(<setmkbound mk="0" />
         <drawbox><boxfill>solid</boxfill><point x="0.8" y="-1" z="0.8" /><size x="0.1" y="2" z="0.1" /></drawbox>)"), "", "0.1",
