@@ -61,13 +61,18 @@ V nearestOnSegment(const V& p, const V& a, const V& b) {
 }
 
 // Nearest point of a convex polygon: the projection when it falls inside, else the nearest point of its edges.
+// "Inside" holds up to a few float roundings of the vertices beyond an edge: a particle on the edge line of a
+// face (a tank's end) then gets GenCase's normal straight across the face, with an exact zero along it.
 V nearestOnPolygon(const V& p, const Polygon& poly) {
     const V proj = sub(p, mul(poly.n, dot(sub(p, poly.v[0]), poly.n)));
+    const double scale = std::max({1.0, std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2])});
+    const double slack = 4 * std::numeric_limits<float>::epsilon() * scale;
     bool inside = true;
     for (size_t a = 0; a < poly.v.size() && inside; ++a) {
         const V& e0 = poly.v[a];
         const V& e1 = poly.v[(a + 1) % poly.v.size()];
-        inside = dot(cross(sub(e1, e0), sub(proj, e0)), poly.winding) >= 0;
+        const V edge = sub(e1, e0);
+        inside = dot(cross(edge, sub(proj, e0)), poly.winding) >= -slack * std::sqrt(dot(edge, edge));
     }
     if (inside) return proj;
     V best{};

@@ -381,3 +381,23 @@ OrderOnlyResult compareIgnoringOrder(const CorpusCase& c, const fs::path& scratc
 }
 
 }  // namespace coast::gencase::test
+
+namespace coast::gencase::test {
+
+size_t boundNorDifferencesInRange(const CorpusCase& c, const fs::path& scratch, size_t begin, size_t count) {
+    const fs::path refBi4 = scratch / "reference_order.bi4";  // compareIgnoringOrder unpacked it
+    auto ours = bi4::Reader::open((scratch / "out" / (c.name + ".bi4")).string());
+    auto theirs = bi4::Reader::open(refBi4.string());
+    const bi4::Array* o = ours.file().root().children.at(0).findArray("BoundNor");
+    const bi4::Array* t = theirs.file().root().children.at(0).findArray("BoundNor");
+    if (!o || !t || o->count < begin + count || t->count < begin + count) return count;
+    std::vector<uint32_t> a(3 * o->count), b(3 * t->count);  // bit patterns
+    ours.readArray(*o, a.data(), a.size() * 4);
+    theirs.readArray(*t, b.data(), b.size() * 4);
+    size_t n = 0;
+    for (size_t i = begin; i < begin + count; ++i)
+        n += a[3 * i] != b[3 * i] || a[3 * i + 1] != b[3 * i + 1] || a[3 * i + 2] != b[3 * i + 2];
+    return n;
+}
+
+}  // namespace coast::gencase::test

@@ -55,5 +55,7 @@ struct OrderOnlyResult {
 };
 // withNormals false leaves BoundNor out of the comparison.
 OrderOnlyResult compareIgnoringOrder(const CorpusCase& c, const std::filesystem::path& scratch, bool withNormals = true);
+// After compareIgnoringOrder: how many particles of ids begin..begin+count−1 have another BoundNor than GenCase's.
+size_t boundNorDifferencesInRange(const CorpusCase& c, const std::filesystem::path& scratch, size_t begin, size_t count);
 
 }  // namespace coast::gencase::test

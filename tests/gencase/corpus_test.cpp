@@ -52,7 +52,7 @@ const std::map<std::string, std::string>& casesKnownToDiffer() {
                                  "ordered by x; GenCase's order differs from x by up to 0.2 dp (GenCaseFreeParticles)"},
         {"flexstruc_02_CaseTurekHronFSI2_DBC", "its 1,131 free particles are GenCase's to the bit, ordered by x; GenCase's "
                                                "order swaps those under 0.04 dp apart in x (GenCaseFreeParticles); BoundNor "
-                                               "of 367 of 12,830 particles by up to 8e-8 (12 tank ends 3e-8 instead of 0)"},
+                                               "of 349 of 12,830 particles by up to 8e-8 (near its cylinder and beam)"},
     };
     return m;
 }
@@ -124,6 +124,9 @@ TEST(GenCaseFreeParticles, SameParticlesAsGenCaseInNearlyItsOrder) {
         EXPECT_GT(o.moved, 0u) << c.name;
         EXPECT_LT(o.maxShift[0], dp->second.maxShiftDp * dp->second.dp) << c.name;
         EXPECT_EQ(o.maxShift[1], 0.0) << c.name;
+        // flexstruc_02's tank (ids 0–10,249, in GenCase's order): its normals GenCase's, the 12 on its end faces'
+        // edge lines (an exact 0 along the face) among them.
+        if (c.name == "flexstruc_02_CaseTurekHronFSI2_DBC") EXPECT_EQ(boundNorDifferencesInRange(c, scratch, 0, 10250), 0u);
         std::cout << "[ FREE     ] " << c.name << ": " << o.moved << " particles in another place, x at most "
                   << o.maxShift[0] / dp->second.dp << " dp from GenCase's\n";
     }
