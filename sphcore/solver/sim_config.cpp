@@ -179,8 +179,14 @@ SimConfig loadSimConfig(const CaseXml& xml, const PartRootInfo& bi4) {
     c.rhoOutMax = param("RhopOutMax", 1300);
     c.minFluidStop = param("MinFluidStop", 0);
     c.savePosDouble = param("SavePosDouble", 0) != 0;
-    if (param("Shifting", 0) != 0) c.warnings.push_back("Shifting is not supported yet: it is ignored.");
-    if (param("Boundary", 1) != 1) c.warnings.push_back("Only Boundary=1 (DBC) is supported: mDBC is ignored.");
+    // Options that change the physics are refused, not ignored: the run would not be the one the case asks for.
+    auto refuse = [&](const char* key, const std::string& why) {
+        const CaseParameter* p = xml.parameter(key);
+        throw FormatError(xml.path(), std::string("<parameter key=\"") + key + "\">", why, -1, p ? p->line : -1);
+    };
+    if (param("Shifting", 0) != 0) refuse("Shifting", "shifting is not supported by sphcore yet: set it to 0 (none)");
+    if (param("Boundary", 1) != 1)
+        refuse("Boundary", "only Boundary=1 (DBC) is supported by sphcore: mDBC (Boundary=2) is not implemented yet");
     if (xml.parameter("PartsOutMax"))
         c.warnings.push_back("The option 'PartsOutMax' is deprecated. Use 'MinFluidStop'.");
     // Periodicity: any of these keys enables its axes (spec §4.6); offsets other than zero are not supported.

@@ -214,6 +214,17 @@ TEST(SphcoreCaseErrors, MisspeltParameterIsNamedWithTheNearestKey) {
     EXPECT_NE(r.text.find("unknown parameter 'Visc' (did you mean 'Visco'?)"), std::string::npos) << r.text;
 }
 
+TEST(SphcoreCaseErrors, MdbcAndShiftingAreRefusedNotIgnored) {
+    // The options sphcore does not model stop the run with the key's line, before anything is written.
+    Result r = runEdited("mdbc", "<parameter key=\"Kernel\"", "<parameter key=\"Boundary\" value=\"2\" /><parameter key=\"Kernel\"");
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_NE(r.text.find("Tank.xml:6: <parameter key=\"Boundary\">: only Boundary=1 (DBC) is supported"), std::string::npos)
+        << r.text;
+    r = runEdited("shift", "<parameter key=\"Kernel\"", "<parameter key=\"Shifting\" value=\"1\" /><parameter key=\"Kernel\"");
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_NE(r.text.find("<parameter key=\"Shifting\">: shifting is not supported"), std::string::npos) << r.text;
+}
+
 namespace {
 
 // A ';' line split into its cells ('#' of a header dropped).
