@@ -13,6 +13,7 @@ add_library(coast_gencase STATIC
   src/draw_sphere.cpp
   src/draw_cylinder.cpp
   src/free_particles.cpp
+  src/thin_walls.cpp
   src/face_mask.cpp
   src/triangle_mesh.cpp
   src/ply_reader.cpp

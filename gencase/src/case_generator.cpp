@@ -13,8 +13,32 @@
 #include "normals_def.h"
 #include "particle_set.h"
 #include "special_def.h"
+#include "thin_walls.h"
 
 namespace coast::gencase {
+
+namespace {
+
+// Fluid on both sides of a wall thinner than the kernel support: the sides interact through it and DBC lets
+// fluid through (a tank's single layer with void behind is not such a wall).
+void warnThinWalls(const PointGrid& grid, CaseDefinition& def) {
+    const double dp = def.geometry.dp;
+    const double support = 2 * smoothingLength(def.constants, dp, grid.lattice().data2d) / dp;
+    const ThinWalls tw = findThinWalls(grid, support);
+    if (tw.fluidPoints == 0) return;
+    char msg[512];
+    std::snprintf(msg, sizeof msg,
+                  "%llu fluid particles see fluid through a boundary only %d particle(s) thick (mk %u, the first at (%g, %g, "
+                  "%g)): the kernel support 2h = %.3g dp reaches across it, so the two sides interact and fluid can pass "
+                  "through; make the wall thicker than 2h or dp finer",
+                  static_cast<unsigned long long>(tw.fluidPoints), tw.thinnest,
+                  static_cast<unsigned>(mkTypeOf(tw.wall) + def.mkconfig.mkBoundFirst()), tw.at[0], tw.at[1], tw.at[2],
+                  support);
+    def.reader().warn(def.commands(), msg);
+}
+
+}  // namespace
+
 
 namespace {
 
@@ -104,6 +128,7 @@ std::unique_ptr<GeneratedRun> generateCase(const std::string& defFile, const std
     g.date = opt.date;
     g.def = def.get();
     settleFreeParticles(grid, state.freeParticles);
+    warnThinWalls(grid, *def);
     g.particles = assembleParticles(grid, def->mkconfig, types, def->constants, maxSteps, state.freeParticles);
     applyOrientations(g.particles, readOrientations(def->reader().requireChild(def->casedef(), "mkconfig"), def->reader()), l);
     if (g.particles.size() == 0) def->reader().fail(def->commands(), "the case has no particles");

@@ -25,7 +25,16 @@ void DefReader::fail(const XMLElement* e, const std::string& what) const {
 void DefReader::warn(const XMLElement* e, const std::string& what) {
     std::string w = file_;
     if (e) w += ":" + std::to_string(e->GetLineNum()) + ": <" + e->Name() + ">";
-    warnings_.push_back(w + ": " + what);
+    w += ": " + what;
+    // A command run many times (a list of trees) warns once, with how often.
+    for (size_t i = 0; i < warningTexts_.size(); ++i)
+        if (warningTexts_[i] == w) {
+            warnings_[i] = w + " (" + std::to_string(++warningCounts_[i]) + " times)";
+            return;
+        }
+    warningTexts_.push_back(w);
+    warningCounts_.push_back(1);
+    warnings_.push_back(w);
 }
 
 void DefReader::warnUnsupported(const XMLElement* e) {

@@ -52,6 +52,8 @@ private:
     std::string file_;
     Variables vars_;
     std::vector<std::string> warnings_;
+    std::vector<std::string> warningTexts_;  // each warning once, as first given
+    std::vector<int> warningCounts_;
     bool unsupportedAsWarnings_ = false;
 };
 

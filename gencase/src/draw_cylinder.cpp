@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "draw_sphere.h"
@@ -93,6 +94,12 @@ void drawCylinder(const XMLElement* e, DefReader& r, DrawState& s, PointGrid& g)
     if (!insideDomain(l, {std::min(a1[0], a2[0]) - radius, std::min(a1[1], a2[1]) - radius, std::min(a1[2], a2[2]) - radius},
                     {std::max(a1[0], a2[0]) + radius, std::max(a1[1], a2[1]) + radius, std::max(a1[2], a2[2]) + radius}, r, e))
         return;
+    if (s.drawPoints && !isVoid(*s.label) && 2 * radius < 3 * l.dp * (1 - 1e-9)) {  // 0.3 m at dp 0.1 is 3 dp
+        char msg[256];
+        std::snprintf(msg, sizeof msg, "a cylinder %g m across is under 3 dp (%.3g dp): too few particles across it to keep "
+                      "fluid out and to resolve the flow round it (dp %g)", 2 * radius, 2 * radius / l.dp, l.dp);
+        r.warn(e, msg);
+    }
     int axis = -1, differing = 0;
     for (int a = 0; a < 3; ++a)
         if (a1[a] != a2[a]) { axis = a; ++differing; }

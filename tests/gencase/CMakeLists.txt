@@ -15,6 +15,7 @@ add_executable(gencase_tests
   bad_input_test.cpp
   round_shapes_test.cpp
   free_draw_test.cpp
+  resolution_warnings_test.cpp
   motion_floating_test.cpp
   floating_forms_test.cpp
   mesh_shapes_test.cpp
