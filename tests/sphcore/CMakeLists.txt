@@ -7,6 +7,8 @@ gtest_discover_tests(sphcore_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Whole runs of the CPU solver (minutes on two cores).
 add_executable(sphcore_run_tests solver_case_test.cpp reference_run_test.cpp motion_test.cpp)
+target_compile_definitions(sphcore_run_tests PRIVATE COAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sphcore_run_tests gencase)  # the hard cases build their case with it
 target_link_libraries(sphcore_run_tests PRIVATE coast_sph coast_test_support GTest::gtest_main)
 gtest_discover_tests(sphcore_run_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS long)
 

@@ -10,6 +10,7 @@
 
 #include "analysis/flow_metrics.h"
 #include "box_case.h"
+#include "coast/case_xml.h"
 #include "coast/error.h"
 #include "coast/particle_files.h"
 #include "physics/kernel_cubic_spline.h"
@@ -496,4 +497,53 @@ TEST(SolverCommandLine, CellModeChoosesTheCellsAndRejectsOthers) {
         EXPECT_NE(text.find(error), std::string::npos) << opt << ": " << text;
         EXPECT_FALSE(std::filesystem::exists(dir + "/bad")) << opt;
     }
+}
+
+// Hard case of the validation issue: DualSPHysics's dam break against a building (examples/dambreak_building,
+// built by gencase at dp 0.03 so that the 0.12 m building is hollow inside), 1 s on the CPU: the bore hits the
+// building at about 0.3 s and climbs it. In no Part may fluid be inside the building or below the floor, and
+// the run keeps every particle.
+TEST(HardCases, DamBreakOnABuildingPutsNoFluidInsideTheBuilding) {
+    const std::string dir = test::scratchDir("hard_dambreak_building").string();
+    const std::string def = std::string(COAST_SOURCE_DIR) + "/examples/dambreak_building/DambreakBuilding_Def.xml";
+    const std::string cmd = (test::binaryDir() / "gencase" / "gencase").string() + " " + def + " " + dir +
+                            "/case/Building -dp:0.03 > " + dir + "/gencase.log 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    RunSummary s = runCase(dir + "/case/Building", dir + "/out", 1.0);
+    EXPECT_FALSE(s.unstable) << s.stopReason;
+    EXPECT_EQ(s.excluded, 0u);
+    EXPECT_NEAR(s.simTime, 1.0, 0.011);
+    const CaseXml cx = CaseXml::load(dir + "/case/Building.xml");
+    const uint32_t firstFluid = uint32_t(cx.particles().np() - cx.particles().blocks.count(ParticleType::Fluid));
+    // The building's walls are the faces of the box x 0.9–1.02, y 0.24–0.36, z 0–0.45; inside is farther than
+    // dp/2 from all of them.
+    const double dp = 0.03, lo[3] = {0.9, 0.24, 0.0}, hi[3] = {1.02, 0.36, 0.45};
+    size_t parts = 0, inside = 0, below = 0, nan = 0, past = 0;
+    for (uint32_t p = 0; p <= s.parts; ++p) {
+        const std::string f = dir + "/out/data/" + partFileName(p);
+        if (!std::filesystem::exists(f)) continue;
+        ++parts;
+        PartDataFile part = PartDataFile::open(f);
+        EXPECT_EQ(part.count(), cx.particles().np()) << f;
+        const size_t n = part.count();
+        std::vector<uint32_t> idp(n);
+        std::vector<double> pos(3 * n);
+        part.readIdp(idp);
+        part.readPos(std::span<double>(pos));
+        for (size_t i = 0; i < n; ++i) {
+            if (idp[i] < firstFluid) continue;
+            const double* q = &pos[3 * i];
+            if (!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2])) { ++nan; continue; }
+            bool in = true;
+            for (int a = 0; a < 3; ++a) in = in && q[a] > lo[a] + dp / 2 && q[a] < hi[a] - dp / 2;
+            inside += in;
+            below += q[2] < -dp / 2;
+            past += q[0] > hi[0];
+        }
+    }
+    EXPECT_GE(parts, 100u);
+    EXPECT_EQ(inside, 0u);
+    EXPECT_EQ(below, 0u);
+    EXPECT_EQ(nan, 0u);
+    EXPECT_GT(past, 10000u) << "the bore never got past the building: the test would prove nothing";
 }
