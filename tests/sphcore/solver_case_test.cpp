@@ -68,7 +68,7 @@ PartDataFile runKeepingEveryParticle(test::BoxCase& c, const std::string& dir, u
 
 }  // namespace
 
-// Pressures of a 2-D still tank (0.4 m deep, dp 0.02) after 5 s, read four ways.
+// Pressures of a 2-D still tank (0.4 m deep, dp 0.02 unless given) after 5 s (or tmax), read four ways.
 struct StillTankPressure {
     double gauge, gaugeWant;  // Shepard gauges at 1.5 dp (MeasureTool's interpolation), against rho g (eta - z)
     double gaugeOfExact;      // the same gauges applied to the exact hydrostatic field at the particles
@@ -78,19 +78,20 @@ struct StillTankPressure {
     double worstGauge;        // of the five gauges, the largest error against rho g (eta - z)
 };
 
-static StillTankPressure stillTank(const char* densityDT, const std::string& name) {
-    const double dp = 0.02, depth = 0.4, width = 0.6, g = 9.81;
+static StillTankPressure stillTank(const char* densityDT, const std::string& name, int tmax = 5, double dp = 0.02) {
+    const double depth = 0.4, width = 0.6, g = 9.81;
     test::BoxCase c(dp, true);
     c.tankWalls({0, 0, 0}, {width, 0, 0.6}, 2);
     c.fluidBlock({dp, 0, dp}, {width - dp, 0, depth});
-    commonParameters(c, "5", "1");
+    const std::string tmaxText = std::to_string(tmax), toutText = std::to_string(tmax / 5);
+    commonParameters(c, tmaxText.c_str(), toutText.c_str());
     c.parameter("DensityDT", densityDT);
     std::string dir = test::scratchDir(name).string();
     std::string base = c.write(dir, "Tank");
     RunSummary s = runCase(base, dir + "/out");
     EXPECT_FALSE(s.unstable) << s.stopReason;
     EXPECT_EQ(s.excluded, 0u);
-    EXPECT_NEAR(s.simTime, 5.0, 1e-3);
+    EXPECT_NEAR(s.simTime, double(tmax), 1e-3);
 
     PartDataFile last = PartDataFile::open(dir + "/out/data/" + partFileName(5));
     EXPECT_EQ(last.count(), c.boundaryCount() + c.fluidCount());  // nothing lost: mass is n * m exactly
@@ -149,11 +150,11 @@ static StillTankPressure stillTank(const char* densityDT, const std::string& nam
     r.gaugeOfExact = exactSum / 5;
     r.gaugeWant = exact(zg);
     auto pct = [](double a, double b) { return 100 * (a - b) / b; };
-    std::printf("still tank (DensityDT %s) at 5 s: bed pressure from the column's profile %.1f Pa against rho g d = %.1f "
+    std::printf("still tank (DensityDT %s, dp %g) at %d s: bed pressure from the column's profile %.1f Pa against rho g d = %.1f "
                 "(%+.2f%%), dp/dz %.1f against rho g %.1f (%+.2f%%); gauges at 1.5 dp %.1f against rho g (d - z) = %.1f "
                 "(%+.2f%%, worst %.2f%%) and against the exact field gauged alike %.1f (%+.2f%%); the lowest row's own "
                 "pressure %.1f against %.1f (%+.2f%%)\n",
-                densityDT, r.bed, r.bedWant, pct(r.bed, r.bedWant), -r.slope, 1000 * g, pct(-r.slope, 1000 * g), r.gauge,
+                densityDT, dp, tmax, r.bed, r.bedWant, pct(r.bed, r.bedWant), -r.slope, 1000 * g, pct(-r.slope, 1000 * g), r.gauge,
                 r.gaugeWant, pct(r.gauge, r.gaugeWant), 100 * r.worstGauge, r.gaugeOfExact, pct(r.gauge, r.gaugeOfExact),
                 r.row, r.rowWant, pct(r.row, r.rowWant));
     return r;
@@ -168,6 +169,16 @@ TEST(SolverCases, StillWaterTank2DFiveSeconds) {
     // The rows touching the bed get no diffusion and sit a few percent under the hydrostatic line (-3.2%
     // measured), which is why the gauges read 1.2% under the exact field.
     EXPECT_NEAR(p.row, p.rowWant, 0.05 * p.rowWant);
+}
+
+TEST(HardCases, StillWaterTank2DSixtySeconds) {
+    // The long still-water run of the validation issue, the 5 s tank run on to 60 s (about 2 minutes on two
+    // cores): the column is still hydrostatic and at rest (stillTank asserts speeds under 1% of sqrt(g d) and that
+    // nothing is lost), within the bounds of the 5 s run.
+    StillTankPressure p = stillTank("2", "still_water_60s", 60, 0.02);
+    EXPECT_NEAR(p.bed, p.bedWant, 0.02 * p.bedWant);
+    EXPECT_NEAR(-p.slope, 1000 * 9.81, 0.01 * 1000 * 9.81);
+    EXPECT_NEAR(p.gauge, p.gaugeOfExact, 0.02 * p.gaugeOfExact);
 }
 
 TEST(SolverCases, StillWaterTank2DFullDiffusionKeepsTheWallRowsHydrostatic) {
