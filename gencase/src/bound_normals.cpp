@@ -4,16 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "vec3.h"
+
 namespace coast::gencase {
 
 namespace {
 
 using V = Double3;
-V sub(const V& a, const V& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-V add(const V& a, const V& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-V mul(const V& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V cross(const V& a, const V& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 
 // One planar convex polygon of the geometry, with the side it faces (right-hand rule of its vertex order).
 struct Polygon {
@@ -39,8 +36,8 @@ std::vector<Polygon> polygonsOf(const ShapeCollector& g) {
         const double len = std::sqrt(dot(n, n));
         if (p.v.size() < 3 || len == 0) continue;  // degenerate: no side to face
         const bool inverted = i < g.inverted.size() && g.inverted[i];
-        p.winding = mul(n, 1 / len);
-        p.n = mul(p.winding, inverted ? -1 : 1);
+        p.winding = scaled(n, 1 / len);
+        p.n = scaled(p.winding, inverted ? -1 : 1);
         p.lo = p.hi = p.v[0];
         for (const V& q : p.v)
             for (int a = 0; a < 3; ++a) {
@@ -52,19 +49,11 @@ std::vector<Polygon> polygonsOf(const ShapeCollector& g) {
     return out;
 }
 
-V nearestOnSegment(const V& p, const V& a, const V& b) {
-    const V ab = sub(b, a);
-    const double l2 = dot(ab, ab);
-    double t = l2 > 0 ? dot(sub(p, a), ab) / l2 : 0;
-    t = std::clamp(t, 0.0, 1.0);
-    return add(a, mul(ab, t));
-}
-
 // Nearest point of a convex polygon: the projection when it falls inside, else the nearest point of its edges.
 // "Inside" holds up to a few float roundings of the vertices beyond an edge: a particle on the edge line of a
 // face (a tank's end) then gets GenCase's normal straight across the face, with an exact zero along it.
 V nearestOnPolygon(const V& p, const Polygon& poly) {
-    const V proj = sub(p, mul(poly.n, dot(sub(p, poly.v[0]), poly.n)));
+    const V proj = sub(p, scaled(poly.n, dot(sub(p, poly.v[0]), poly.n)));
     const double scale = std::max({1.0, std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2])});
     const double slack = 4 * std::numeric_limits<float>::epsilon() * scale;
     bool inside = true;

@@ -37,10 +37,7 @@ void warnThinWalls(const PointGrid& grid, CaseDefinition& def) {
     def.reader().warn(def.commands(), msg);
 }
 
-}  // namespace
 
-
-namespace {
 
 // GenCase's built-in variables, usable in the commands (not in <predefinition>).
 void setBuiltinVariables(CaseDefinition& d) {
@@ -127,8 +124,12 @@ std::unique_ptr<GeneratedRun> generateCase(const std::string& defFile, const std
     g.appName = opt.appName;
     g.date = opt.date;
     g.def = def.get();
-    settleFreeParticles(grid, state.freeParticles);
+    if (const PointLabel mixed = settleFreeParticles(grid, state.freeParticles); mixed != kVoid)
+        def->reader().fail(def->commands(), "mk " + std::to_string(mkTypeOf(mixed) + def->mkconfig.mkBoundFirst()) +
+                                                " has free particles (setfrdrawmode) and lattice points: GenCase's order of "
+                                                "the two in one block is not known, so gencase refuses it");
     warnThinWalls(grid, *def);
+    lap("thin walls");
     g.particles = assembleParticles(grid, def->mkconfig, types, def->constants, maxSteps, state.freeParticles);
     applyOrientations(g.particles, readOrientations(def->reader().requireChild(def->casedef(), "mkconfig"), def->reader()), l);
     if (g.particles.size() == 0) def->reader().fail(def->commands(), "the case has no particles");

@@ -29,7 +29,7 @@ struct DrawState {
     // <setactive drawpoints drawshapes>: shapes may be drawn for their outline only (mDBC geometry).
     bool drawPoints = true, drawShapes = true;
     bool normalInvert = false;  // <setnormalinvert>: recorded polygons turned to face inwards
-    // <setfrdrawmode auto="true">: shapes give particles off the lattice (only 2-D cylinders so far).
+    // <setfrdrawmode auto="true">: shapes give particles off the lattice (2-D cylinders and lines so far).
     bool freeDraw = false;
     std::vector<FreeParticle> freeParticles;
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "vec3.h"
+
 namespace coast::gencase {
 
 namespace {
@@ -35,11 +37,21 @@ void markBarrier(const std::vector<FreeParticle>& free, size_t first, PointGrid&
         });
 }
 
+// Clears the drawn lattice points of the 2-D plane in the box lo..hi (x, z) that `covered` says the shape covers.
+template <class Covered> void clearPlanePoints(PointGrid& g, const PlanePoint& lo, const PlanePoint& hi, Covered&& covered) {
+    const Lattice& l = g.lattice();
+    const int64_t i0 = std::max<int64_t>(0, static_cast<int64_t>(std::floor(l.ratio(0, lo[0]))) - 1);
+    const int64_t i1 = std::min<int64_t>(l.n[0] - 1, static_cast<int64_t>(std::ceil(l.ratio(0, hi[0]))) + 1);
+    const int64_t k0 = std::max<int64_t>(0, static_cast<int64_t>(std::floor(l.ratio(2, lo[1]))) - 1);
+    const int64_t k1 = std::min<int64_t>(l.n[2] - 1, static_cast<int64_t>(std::ceil(l.ratio(2, hi[1]))) + 1);
+    for (int64_t i = i0; i <= i1; ++i)
+        for (int64_t k = k0; k <= k1; ++k)
+            if (g.at(i, 0, k) != kVoid && covered(PlanePoint{l.coord(0, i), l.coord(2, k)})) g.set(i, 0, k, kVoid);
+}
+
 double segmentDistance(const PlanePoint& p, const PlanePoint& a, const PlanePoint& b) {
-    const double dx = b[0] - a[0], dz = b[1] - a[1], len2 = dx * dx + dz * dz;
-    double t = len2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dz) / len2 : 0;
-    t = std::clamp(t, 0.0, 1.0);
-    return std::hypot(p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dz));
+    const Double3 p3{p[0], 0, p[1]};
+    return norm(sub(nearestOnSegment(p3, {a[0], 0, a[1]}, {b[0], 0, b[1]}), p3));
 }
 
 }  // namespace
@@ -82,20 +94,12 @@ void drawFreePolyline2D(const std::vector<PlanePoint>& base, const std::vector<d
         for (const auto& p : layer)
             for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
     const double clear = kFreeClearance * dp;
-    const int64_t i0 = std::max<int64_t>(0, static_cast<int64_t>(std::floor(l.ratio(0, lo[0] - clear))) - 1);
-    const int64_t i1 = std::min<int64_t>(l.n[0] - 1, static_cast<int64_t>(std::ceil(l.ratio(0, hi[0] + clear))) + 1);
-    const int64_t k0 = std::max<int64_t>(0, static_cast<int64_t>(std::floor(l.ratio(2, lo[1] - clear))) - 1);
-    const int64_t k1 = std::min<int64_t>(l.n[2] - 1, static_cast<int64_t>(std::ceil(l.ratio(2, hi[1] + clear))) + 1);
-    for (int64_t i = i0; i <= i1; ++i)
-        for (int64_t k = k0; k <= k1; ++k) {
-            if (g.at(i, 0, k) == kVoid) continue;
-            const PlanePoint q{l.coord(0, i), l.coord(2, k)};
-            for (const auto& layer : layers) {
-                bool near = false;
-                for (size_t s = 0; s + 1 < layer.size() && !near; ++s) near = segmentDistance(q, layer[s], layer[s + 1]) < clear;
-                if (near) { g.set(i, 0, k, kVoid); break; }
-            }
-        }
+    clearPlanePoints(g, {lo[0] - clear, lo[1] - clear}, {hi[0] + clear, hi[1] + clear}, [&](const PlanePoint& q) {
+        for (const auto& layer : layers)
+            for (size_t s = 0; s + 1 < layer.size(); ++s)
+                if (segmentDistance(q, layer[s], layer[s + 1]) < clear) return true;
+        return false;
+    });
     const size_t first = out.size();
     for (const auto& layer : layers)
         for (size_t s = 0; s + 1 < layer.size(); ++s) {
@@ -115,15 +119,11 @@ void drawFreeDisc2D(double cx, double y, double cz, double radius, PointLabel la
     const double dp = l.dp;
     // Clear the lattice points the disc covers, out to 0.75 dp beyond its radius.
     const double clear = radius + kFreeClearance * dp;
-    const int64_t i0 = std::max<int64_t>(0, static_cast<int64_t>(std::floor(l.ratio(0, cx - clear))) - 1);
-    const int64_t i1 = std::min<int64_t>(l.n[0] - 1, static_cast<int64_t>(std::ceil(l.ratio(0, cx + clear))) + 1);
-    const int64_t k0 = std::max<int64_t>(0, static_cast<int64_t>(std::floor(l.ratio(2, cz - clear))) - 1);
-    const int64_t k1 = std::min<int64_t>(l.n[2] - 1, static_cast<int64_t>(std::ceil(l.ratio(2, cz + clear))) + 1);
-    for (int64_t i = i0; i <= i1; ++i)
-        for (int64_t k = k0; k <= k1; ++k) {
-            const double dx = l.coord(0, i) - cx, dz = l.coord(2, k) - cz;
-            if (std::sqrt(dx * dx + dz * dz) < clear) g.set(i, 0, k, kVoid);
-        }
+    clearPlanePoints(g, {cx - clear, cz - clear}, {cx + clear, cz + clear},
+                     [&](const PlanePoint& q) {
+                         const double dx = q[0] - cx, dz = q[1] - cz;
+                         return std::sqrt(dx * dx + dz * dz) < clear;
+                     });
     const size_t first = out.size();
     out.push_back({{cx, y, cz}, label});
     const int64_t rings = ceilWhole(radius / dp);
@@ -145,8 +145,8 @@ void drawFreeDisc2D(double cx, double y, double cz, double radius, PointLabel la
     markBarrier(out, first, g);
 }
 
-void settleFreeParticles(PointGrid& g, std::vector<FreeParticle>& free) {
-    if (free.empty()) return;  // nothing drawn free: no barrier either
+PointLabel settleFreeParticles(PointGrid& g, std::vector<FreeParticle>& free) {
+    if (free.empty()) return kVoid;  // nothing drawn free: no barrier either
     const Lattice& l = g.lattice();
     const double lim = kFreeClearance * l.dp;
     std::erase_if(free, [&](const FreeParticle& f) {  // outside pointmin..pointmax, as lattice shapes are clipped
@@ -164,9 +164,15 @@ void settleFreeParticles(PointGrid& g, std::vector<FreeParticle>& free) {
         forLatticePointsNear(l, f.pos, lim, [&](int64_t i, int64_t j, int64_t k) {
             if (isFluid(g.at(i, j, k)) && g.at(i, j, k) != kFreeBarrier) g.set(i, j, k, kVoid);
         });
-    for (auto& v : g.labels())
+    std::vector<uint8_t> onLattice(65536, 0);
+    for (auto& v : g.labels()) {
         if (v == kFreeBarrier) v = kVoid;
+        onLattice[v] = 1;
+    }
     std::stable_sort(free.begin(), free.end(), [](const FreeParticle& a, const FreeParticle& b) { return a.pos < b.pos; });
+    for (const auto& f : free)
+        if (onLattice[f.label]) return f.label;
+    return kVoid;
 }
 
 }  // namespace coast::gencase

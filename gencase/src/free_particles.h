@@ -45,6 +45,8 @@ void drawFreePolyline2D(const std::vector<PlanePoint>& base, const std::vector<d
 // lattice points closer than 0.75 dp to a free particle that is kept are cleared (fluid gives way, as GenCase's
 // mdbc_06 shows), the barrier is cleared, and the free particles are ordered by x, then y, then z. GenCase's order is by x too, but particles less than about 0.04 dp apart in
 // x may come in the other order there (its rule is not known; gencase/README.md).
-void settleFreeParticles(PointGrid& g, std::vector<FreeParticle>& free);
+// Returns a label that has both free particles and lattice points (GenCase's order of the two in one block is not
+// known: the caller refuses it), else kVoid.
+PointLabel settleFreeParticles(PointGrid& g, std::vector<FreeParticle>& free);
 
 }  // namespace coast::gencase

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <limits>
-#include <stdexcept>
-#include <string>
 
 namespace coast::gencase {
 
@@ -56,15 +54,8 @@ ParticleSet assembleParticles(const PointGrid& g, const MkConfig& mk, const Boun
     std::vector<uint64_t> perLabel(65536, 0);
     for (const auto& cnt : slabCount)
         for (uint32_t v = 0; v < 65536; ++v) perLabel[v] += cnt[v];
-    std::vector<uint64_t> freeOf(65536, 0);
+    std::vector<uint64_t> freeOf(65536, 0);  // a label's free particles; settleFreeParticles kept them off the lattice
     for (const auto& f : free) freeOf[f.label]++;
-    for (uint32_t v = 1; v < 65536; ++v)
-        if (freeOf[v] && perLabel[v]) {
-            const PointLabel lab = static_cast<PointLabel>(v);
-            throw std::runtime_error("mk " + std::to_string(mkTypeOf(lab) + mk.mkBoundFirst()) +
-                                     " has free particles (setfrdrawmode) and lattice points: GenCase's order of the two "
-                                     "in one block is not known, so gencase refuses it");
-        }
 
     struct Pending { MkBlock block; PointLabel label; int copies; };
     std::vector<Pending> pend;

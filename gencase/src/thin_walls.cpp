@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace coast::gencase {
 
@@ -12,7 +13,12 @@ ThinWalls findThinWalls(const PointGrid& g, double supportInDp) {
     const int reach = static_cast<int>(std::ceil(supportInDp - 1e-9)) - 1;
     out.thinnest = reach;
     if (reach < 2) return out;  // no wall fits between two fluid points the kernel joins
-    for (int64_t i = 0; i < l.n[0]; ++i)
+    // One result per x plane, in parallel, folded in plane order so that `at` is the first in lattice order.
+    std::vector<ThinWalls> planes(static_cast<size_t>(l.n[0]));
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int64_t i = 0; i < l.n[0]; ++i) {
+        ThinWalls& plane = planes[size_t(i)];
+        plane.thinnest = reach;
         for (int64_t j = 0; j < l.n[1]; ++j)
             for (int64_t k = 0; k < l.n[2]; ++k) {
                 if (!isFluid(g.at(i, j, k))) continue;
@@ -41,10 +47,17 @@ ThinWalls findThinWalls(const PointGrid& g, double supportInDp) {
                     }
                 }
                 if (wall == 0) continue;
-                if (out.fluidPoints == 0) out.at = {l.coord(0, i), l.coord(1, j), l.coord(2, k)}, out.wall = wall;
-                ++out.fluidPoints;
-                out.thinnest = std::min(out.thinnest, fewest);
+                if (plane.fluidPoints == 0) plane.at = {l.coord(0, i), l.coord(1, j), l.coord(2, k)}, plane.wall = wall;
+                ++plane.fluidPoints;
+                plane.thinnest = std::min(plane.thinnest, fewest);
             }
+    }
+    for (const ThinWalls& p : planes) {
+        if (p.fluidPoints == 0) continue;
+        if (out.fluidPoints == 0) out.at = p.at, out.wall = p.wall;
+        out.fluidPoints += p.fluidPoints;
+        out.thinnest = std::min(out.thinnest, p.thinnest);
+    }
     return out;
 }
 

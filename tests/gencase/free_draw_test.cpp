@@ -210,6 +210,7 @@ TEST(FreeDraw, WhatGencaseCannotDrawFreeIsRefusedWithItsLine) {
                                             kMin, kMax));
     EXPECT_NE(mixed.rc, 0);
     EXPECT_NE(mixed.err.find("has free particles (setfrdrawmode) and lattice points"), std::string::npos) << mixed.err;
+    EXPECT_NE(mixed.err.find("free_mixed_Def.xml:"), std::string::npos) << mixed.err;
 }
 
 }  // namespace
