@@ -14,6 +14,7 @@ add_library(coast_sph STATIC
   solver/wave_paddle_csv.cpp
   solver/awas_paddle.cpp
   solver/gauges.cpp
+  solver/damping_zones.cpp
   solver/floating_bodies.cpp
   solver/floating_output.cpp
   solver/initialize_normals.cpp

@@ -229,6 +229,22 @@ public:
         CK_LAUNCH("copyFluidDensity");
     }
 
+    void damp(const std::vector<DampingZone>& zones, double dt) override {
+        if (zones.empty() || n_ <= nb_) return;
+        // The zones are the run's constants: uploaded once, again only if they differ from the copy.
+        if (zones.size() != dampingHost_.size() ||
+            std::memcmp(zones.data(), dampingHost_.data(), sizeof(DampingZone) * zones.size()) != 0) {
+            dampingZones_.~DeviceBuffer();
+            dampingZones_.p = nullptr;
+            dampingZones_.alloc(zones.size());
+            CK(cudaMemcpy(dampingZones_.p, zones.data(), sizeof(DampingZone) * zones.size(), cudaMemcpyHostToDevice));
+            dampingHost_ = zones;
+        }
+        phases_.mark("damping");
+        dampKernel<<<blocks(n_ - nb_), kBlock>>>(dampingZones_.p, int(zones.size()), pos_.p, vel_.p, nb_, n_, dt);
+        CK_LAUNCH("damp");
+    }
+
     void moveBoundaries(const std::vector<RigidMotionStep>& steps) override {
         if (steps.empty()) return;
         if (steps.size() > motion_.n) {
@@ -517,6 +533,8 @@ private:
     DeviceBuffer<float> rho_, rhoAlt_, rhoPre_, rhoPreAlt_, arho_, stats_;
     DeviceBuffer<uint8_t> sortTemp_;
     DeviceBuffer<RigidMotionStep> motion_;
+    DeviceBuffer<DampingZone> dampingZones_;
+    std::vector<DampingZone> dampingHost_;
     DeviceBuffer<Vec3f> normalById_;  // mDBC only
     DeviceBuffer<SymTensor> tau_, tauById_;  // this evaluation's order; the next evaluation's, by particle id
     bool freshStress_ = true;

@@ -3,6 +3,7 @@
 #include <cuda_runtime.h>
 #include <cstdint>
 
+#include "../physics/damping_zone.h"
 #include "../physics/exclusion_rule.h"
 #include "../physics/floating_body.h"
 #include "../physics/rigid_motion.h"
@@ -88,6 +89,16 @@ __global__ void maxSpeedKernel(const Vec3f* vel, uint32_t from, uint32_t n, floa
     float v = i < n ? norm2(vel[i]) : 0.f;
     v = blockMax(v);
     if (threadIdx.x == 0) atomicMaxPositive(out, v);
+}
+
+__global__ void dampKernel(const DampingZone* zones, int nzones, const Vec3d* pos, Vec3f* vel, uint32_t nb,
+                           uint32_t n, double dt) {
+    const uint32_t i = nb + blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= n) return;
+    const Vec3d p = pos[i];
+    Vec3f v = vel[i];
+    for (int k = 0; k < nzones; ++k) dampVelocity(zones[k], p, v, dt);
+    vel[i] = v;
 }
 
 __global__ void moveKernel(const RigidMotionStep* steps, int nsteps, const uint32_t* idp, Vec3d* pos, Vec3f* vel,

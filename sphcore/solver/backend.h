@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "../physics/damping_zone.h"
 #include "../physics/floating_body.h"
 #include "../physics/rigid_motion.h"
 #include "../physics/surface_column.h"
@@ -26,6 +27,8 @@ public:
     virtual void halfStepForces() = 0;
     virtual void symplecticCorrect(double dt) = 0;
     virtual void shepard() = 0;
+    // Passive absorption at the end of a step: the fluid's velocities in the zones reduced over dt.
+    virtual void damp(const std::vector<DampingZone>& zones, double dt) = 0;
     // Laminar+SPS: the next force evaluation forms the stresses from the velocities then (see ForceEvaluator).
     virtual void refreshTurbulence() {}
     // Imposed motion of moving boundary blocks over one step (positions and velocities).

@@ -35,10 +35,12 @@ LoadedCase loadCase(const std::string& casePath, const std::string& restartPart)
     if (const tinyxml2::XMLElement* sp = xml.execution()->FirstChildElement("special"))
         for (const tinyxml2::XMLElement* c = sp->FirstChildElement(); c; c = c->NextSiblingElement()) {
             const std::string n = c->Name();
-            if (n.empty() || n[0] == '_' || n == "wavepaddles" || n == "gauges" || n == "initialize") continue;
+            if (n.empty() || n[0] == '_' || n == "wavepaddles" || n == "gauges" || n == "initialize" ||
+                n == "damping")
+                continue;
             throw FormatError(xmlPath, "<special><" + n + ">",
-                              "is not supported by sphcore yet (it models <wavepaddles>, <gauges> and <initialize>'s "
-                              "<boundnormal_plane>); comment it out "
+                              "is not supported by sphcore yet (it models <wavepaddles>, <gauges>, <damping> and "
+                              "<initialize>'s <boundnormal_plane>); comment it out "
                               "as <_" + n + "> to run the case without it",
                               -1, c->GetLineNum());
         }
@@ -46,6 +48,7 @@ LoadedCase loadCase(const std::string& casePath, const std::string& restartPart)
     lc.config = loadSimConfig(xml, lc.root);
     lc.motion = BoundaryMotion(xml, lc.config.warnings);
     lc.gauges = GaugeSet(xml, lc.config.twoD, lc.config.dp, lc.config.massFluid);
+    lc.damping = readDampingZones(xml);
     lc.floating = FloatingBodies(xml, lc.config.twoD, lc.config.gx, lc.config.gy, lc.config.gz);
     if (!lc.floating.empty()) {
         for (const auto& b : cp.blocks.blocks())

@@ -3,6 +3,7 @@
 
 #include "coast/particle_files.h"
 #include "boundary_motion.h"
+#include "damping_zones.h"
 #include "floating_bodies.h"
 #include "gauges.h"
 #include "particle_state.h"
@@ -21,6 +22,7 @@ struct LoadedCase {
     BoundaryMotion motion;
     GaugeSet gauges;     // <special><gauges>
     FloatingBodies floating;
+    std::vector<DampingZone> damping;  // <special><damping>
 };
 
 // Reads <casePath>.xml and <casePath>.bi4 (or a Part file for a restart) and checks them against

@@ -104,6 +104,12 @@ void CpuBackend::shepard() {
     eval_->shepard(s_, cells_);
 }
 
+void CpuBackend::damp(const std::vector<DampingZone>& zones, double dt) {
+    #pragma omp parallel for schedule(static)
+    for (long long ii = (long long)s_.nBound; ii < (long long)s_.n; ++ii)
+        for (const DampingZone& z : zones) dampVelocity(z, s_.pos[size_t(ii)], s_.vel[size_t(ii)], dt);
+}
+
 void CpuBackend::columnKernelSums(const SurfaceColumn& col, std::vector<double>& sums) {
     sums.assign(size_t(std::max(col.n, 0)), 0.0);
     const double support2 = 4 * c_.h * c_.h;

@@ -202,6 +202,7 @@ RunSummary Simulation::run() {
     };
     for (const auto& g : lc_.gauges.describe()) L.line("Gauge: " + g);
     for (const auto& f : lc_.floating.describe()) L.line("Floating: " + f);
+    for (const auto& d : describeDampingZones(lc_.damping)) L.line("Damping: " + d);
     if (!lc_.gauges.empty()) lc_.gauges.update(time_, *backend_);
     if (lc_.motion.hasAwas()) {
         lc_.motion.calibrateGauges(columnSampler);
@@ -294,6 +295,7 @@ RunSummary Simulation::run() {
                 }
                 backend_->symplecticCorrect(dt);
             }
+            if (!lc_.damping.empty()) backend_->damp(lc_.damping, dt);
             time_ += dt;
             ++stepCount_;
             dtSum += dt;

@@ -1,6 +1,7 @@
 add_executable(sphcore_tests kernel_test.cpp eos_test.cpp shepard_test.cpp piston_solitary_test.cpp sps_test.cpp
                neighbour_visit_test.cpp exclusion_rule_test.cpp fluid_pair_test.cpp traversal_model_test.cpp
-               mdbc_test.cpp wave_paddle_test.cpp floating_body_test.cpp beach_case_test.cpp)
+               mdbc_test.cpp wave_paddle_test.cpp floating_body_test.cpp beach_case_test.cpp
+               damping_test.cpp)
 target_link_libraries(sphcore_tests PRIVATE coast_sph coast_test_support GTest::gtest_main)
 target_include_directories(sphcore_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # bench/traversal_model.h
 add_dependencies(sphcore_tests traversal_model)  # its command line is tested too

@@ -329,7 +329,7 @@ TEST(GpuAgreement, FluidSpillingOffABedIsExcludedAlike) {
 // A piston wave flume (regular second-order waves, H 0.06 m, T 1.2 s on 0.3 m of water, one period of ramp),
 // 2 s: the paddle's motion is computed on the host for both backends, so what is compared is the fluid it drives;
 // with AWAS from 1.2 s, the paddle's correction follows the free surface each backend measures in front of it.
-static void pistonFlume(const std::string& name, const std::string& awas) {
+static void pistonFlume(const std::string& name, const std::string& awas, const std::string& damping = "") {
     const double dp = 0.02;
     test::BoxCase c(dp, true);
     c.tankWalls({0, 0, 0}, {6.0, 0, 0.6}, 2);
@@ -338,8 +338,8 @@ static void pistonFlume(const std::string& name, const std::string& awas) {
     parameters(c, "2", "0.5");
     c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
     c.executionXml(R"(<special><wavepaddles><piston><mkbound value="1"/><waveorder value="2"/><depth value="0.3"/>
-        <waveheight value="0.06"/><waveperiod value="1.2"/><ramp value="1"/>)" + awas + R"(</piston></wavepaddles>
-        <gauges><default><computedt value="0.02"/><output value="true"/></default>
+        <waveheight value="0.06"/><waveperiod value="1.2"/><ramp value="1"/>)" + awas + R"(</piston></wavepaddles>)" +
+                   damping + R"(<gauges><default><computedt value="0.02"/><output value="true"/></default>
         <velocity name="U1"><point x="1.0" y="0" z="0.2"/></velocity>
         <swl name="L1"><point0 x="1.0" y="0" z="0.1"/><point2 x="1.0" y="0" z="0.5"/><pointdp coefdp="0.25"/></swl>
         </gauges></special>)");
@@ -361,7 +361,8 @@ static void pistonFlume(const std::string& name, const std::string& awas) {
     // 1 % in 2 s (H200: 0.99 %, and 0.21 % with AWAS), while the crest stays within 0.1 mm.
     EXPECT_LT(dk, 0.02);
     EXPECT_NEAR(ma.zMax, mb.zMax, 0.05 * dp);
-    EXPECT_GT(ma.kinetic, 1.0);  // the paddle made waves: 2.04 J and a crest 27.5 mm above still water on the CPU
+    if (damping.empty()) EXPECT_GT(ma.kinetic, 1.0);  // the paddle made waves: 2.04 J, a crest 27.5 mm up on the CPU
+    else EXPECT_LT(ma.kinetic, 1.5);                    // the zone took a share of it
     // The in-solver gauges at 1 m, every row of the run: velocity and water level on both backends.
     auto rows = [](const std::string& path) {
         std::ifstream f(path);
@@ -423,6 +424,15 @@ TEST(GpuAgreement, PistonWaveFlumeAwasTwoSeconds) {
     REQUIRE_GPU();
     pistonFlume("PistonFlumeAwas", R"(<awas_zsurf><startawas value="1.2"/><swl value="0.3"/><gaugex valueh="4"/>
         <gaugezmin value="0.1"/><gaugezmax value="0.5"/><gaugedp value="0.25"/><savedata value="1"/></awas_zsurf>)");
+}
+
+// A damping zone over the flume's first metres, where the wave and the tank's settling both run: the velocities
+// it reduces each step are the same on both backends.
+TEST(GpuAgreement, PistonWaveFlumeDampedTwoSeconds) {
+    REQUIRE_GPU();
+    pistonFlume("PistonFlumeDamped", "", R"(<damping><dampingzone><limitmin x="0.4" y="0" z="0"/>
+        <limitmax x="1.4" y="0" z="0"/><overlimit value="4"/><redumax value="5"/><factorxyz x="1" y="1" z="0.5"/>
+        </dampingzone></damping>)");
 }
 
 // Floating bodies on both backends: in a 3-D tank (0.4 m cube, water 0.3 m deep, dp 20 mm) a 0.1 m cube twice as

@@ -362,3 +362,65 @@ TEST(Motion, AwasAbsorbsWhatTheWallSendsBack) {
     // Measured (2-core CPU): 0.0019 against 0.0116 reflected with AWAS, 0.0071 against 0.0106 without.
     EXPECT_GT(changeNone, 0.5 * std::abs(lateN.second));             // the other one adds the reflection to it
 }
+
+// Passive absorption against a wall: regular waves (H 0.04 m, T 1 s, 0.2 m of water, dp 0.02) run down a 3 m flume
+// closed by a wall. With a damping zone one wavelength long in front of the wall (DualSPHysics's recommended
+// length, its default redumax 10), the wave that comes back is a small fraction of the one that went in; without
+// it, the wall sends back most of it. Incident and reflected first harmonics are separated with two gauges
+// (Goda & Suzuki 1976) at x = 0.8 and 1.1 m over 4.5-6.5 s, after the wall's reflection has reached them.
+TEST(Motion, DampingZoneAbsorbsWhatTheWallWouldSendBack) {
+    const double dp = 0.02, depth = 0.2, H = 0.04, T = 1.0, xa = 0.8, xb = 1.1;
+    const double kw = PistonRegular(RegularWaveSpec{2, depth, H, T, 0, 0, 0, 1, 1, 9.81}).waveNumber();
+    auto flume = [&](const std::string& name, bool damping) {
+        test::BoxCase c(dp, true);
+        c.tankWalls({0, 0, 0}, {3.0, 0, 0.4}, 2);
+        c.movingBlock({0.04, 0, dp}, {0.08, 0, 0.36});
+        c.fluidBlock({0.1, 0, dp}, {3.0 - dp, 0, depth});
+        for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.01"},
+                            {"ViscoBoundFactor", "0"}, {"DensityDT", "2"}, {"DensityDTvalue", "0.1"}})
+            c.parameter(k, v);
+        c.parameter("TimeMax", "6.5");
+        c.parameter("TimeOut", "0.05");
+        c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
+        // The zone: from x = 1.6 m (f = 0) to 2.8 m (one wavelength, 1.22 m), then full reduction to the wall.
+        c.executionXml(std::string(R"(<special><wavepaddles><piston><mkbound value="1"/><waveorder value="2"/>
+            <depth value="0.2"/><waveheight value="0.04"/><waveperiod value="1"/><ramp value="1"/></piston>
+            </wavepaddles>)") +
+                       (damping ? R"(<damping><dampingzone><limitmin x="1.6" y="0" z="0"/><limitmax x="2.8" y="0" z="0"/>
+                <overlimit value="0.3"/><redumax value="10"/></dampingzone></damping>)"
+                                : "") +
+                       "</special>");
+        const std::string dir = test::scratchDir("damping_" + name).string();
+        RunOptions o;
+        o.casePath = c.write(dir, name);
+        o.outDir = dir + "/out";
+        RunSummary s = Simulation(o).run();
+        EXPECT_FALSE(s.unstable) << s.stopReason;
+        const double w = 2 * M_PI / T;
+        std::complex<double> a1{0, 0}, a2{0, 0};
+        const uint32_t p0 = 90, p1 = 130;  // 4.5-6.5 s
+        for (uint32_t p = p0; p < p1; ++p) {
+            const std::string f = dir + "/out/data/" + partFileName(p);
+            const auto e = std::exp(std::complex<double>(0, w * PartDataFile::open(f).state().timeStep));
+            a1 += (levelAt(f, xa, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
+            a2 += (levelAt(f, xb, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
+        }
+        a1 *= 2.0 / double(p1 - p0), a2 *= 2.0 / double(p1 - p0);
+        const std::complex<double> i(0, 1);
+        const auto e11 = std::exp(i * kw * xa), e12 = std::exp(-i * kw * xa), e21 = std::exp(i * kw * xb),
+                   e22 = std::exp(-i * kw * xb);
+        const auto det = e11 * e22 - e12 * e21;
+        return std::pair{std::abs((a1 * e22 - a2 * e12) / det), std::abs((e11 * a2 - e21 * a1) / det)};
+    };
+    const auto [incD, refD] = flume("Damped", true);
+    const auto [incW, refW] = flume("Wall", false);
+    std::printf("incident / reflected amplitude at 4.5-6.5 s: damping zone %.4f / %.4f m (Kr %.3f), wall alone %.4f / "
+                "%.4f m (Kr %.3f)\n",
+                incD, refD, refD / incD, incW, refW, refW / incW);
+    EXPECT_NEAR(incD, 0.5 * H, 0.25 * 0.5 * H);  // the paddle's wave, within 25 % of its target amplitude
+    // Measured (2-core CPU): Kr 0.079 with the zone, 0.383 with the wall alone (at 10 particles per depth the wave
+    // loses a share of its height over the 4 m there and back, so the wall's Kr is well below 1).
+    EXPECT_GT(refW / incW, 0.3);                     // the wall alone reflects
+    EXPECT_LT(refD / incD, 0.12);                    // the zone takes most of it
+    EXPECT_LT(refD / incD, 0.35 * (refW / incW));
+}
