@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "../physics/flap_regular.h"
 #include "../physics/piston_regular.h"
 #include "../physics/piston_solitary.h"
 #include "../physics/rigid_motion.h"

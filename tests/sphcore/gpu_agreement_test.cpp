@@ -329,7 +329,8 @@ TEST(GpuAgreement, FluidSpillingOffABedIsExcludedAlike) {
 // A piston wave flume (regular second-order waves, H 0.06 m, T 1.2 s on 0.3 m of water, one period of ramp),
 // 2 s: the paddle's motion is computed on the host for both backends, so what is compared is the fluid it drives;
 // with AWAS from 1.2 s, the paddle's correction follows the free surface each backend measures in front of it.
-static void pistonFlume(const std::string& name, const std::string& awas, const std::string& damping = "") {
+static void pistonFlume(const std::string& name, const std::string& awas, const std::string& damping = "",
+                        bool flap = false) {
     const double dp = 0.02;
     test::BoxCase c(dp, true);
     c.tankWalls({0, 0, 0}, {6.0, 0, 0.6}, 2);
@@ -337,9 +338,11 @@ static void pistonFlume(const std::string& name, const std::string& awas, const 
     c.fluidBlock({0.16, 0, dp}, {6.0 - dp, 0, 0.3});
     parameters(c, "2", "0.5");
     c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
-    c.executionXml(R"(<special><wavepaddles><piston><mkbound value="1"/><waveorder value="2"/><depth value="0.3"/>
-        <waveheight value="0.06"/><waveperiod value="1.2"/><ramp value="1"/>)" + awas + R"(</piston></wavepaddles>)" +
-                   damping + R"(<gauges><default><computedt value="0.02"/><output value="true"/></default>
+    const std::string paddle = flap ? R"(<flap><mkbound value="1"/><depth value="0.3"/><flapaxis0 x="0.12" y="-1" z="0"/>
+        <flapaxis1 x="0.12" y="1" z="0"/><waveheight value="0.06"/><waveperiod value="1.2"/><ramp value="1"/></flap>)"
+                                    : R"(<piston><mkbound value="1"/><waveorder value="2"/><depth value="0.3"/>
+        <waveheight value="0.06"/><waveperiod value="1.2"/><ramp value="1"/>)" + awas + "</piston>";
+    c.executionXml("<special><wavepaddles>" + paddle + "</wavepaddles>" + damping + R"(<gauges><default><computedt value="0.02"/><output value="true"/></default>
         <velocity name="U1"><point x="1.0" y="0" z="0.2"/></velocity>
         <swl name="L1"><point0 x="1.0" y="0" z="0.1"/><point2 x="1.0" y="0" z="0.5"/><pointdp coefdp="0.25"/></swl>
         </gauges></special>)");
@@ -433,6 +436,12 @@ TEST(GpuAgreement, PistonWaveFlumeDampedTwoSeconds) {
     pistonFlume("PistonFlumeDamped", "", R"(<damping><dampingzone><limitmin x="0.4" y="0" z="0"/>
         <limitmax x="1.4" y="0" z="0"/><overlimit value="4"/><redumax value="5"/><factorxyz x="1" y="1" z="0.5"/>
         </dampingzone></damping>)");
+}
+
+// A flap turning about its foot instead of the piston: the rotation of the paddle's particles on both backends.
+TEST(GpuAgreement, FlapWaveFlumeTwoSeconds) {
+    REQUIRE_GPU();
+    pistonFlume("FlapFlume", "", "", true);
 }
 
 // Floating bodies on both backends: in a 3-D tank (0.4 m cube, water 0.3 m deep, dp 20 mm) a 0.1 m cube twice as

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <tuple>
 
 #include "box_case.h"
 #include "coast/particle_files.h"
@@ -423,4 +424,84 @@ TEST(Motion, DampingZoneAbsorbsWhatTheWallWouldSendBack) {
     EXPECT_GT(refW / incW, 0.3);                     // the wall alone reflects
     EXPECT_LT(refD / incD, 0.12);                    // the zone takes most of it
     EXPECT_LT(refD / incD, 0.35 * (refW / incW));
+}
+
+// A flap against a piston asked for the same wave (H 0.04 m, T 1 s, 0.2 m of water, dp 0.02): linear wavemaker
+// theory gives each its stroke (the flap's, hinged on the bed, 1.85 times the piston's). The incident wave,
+// separated from the end wall's reflection with two gauges at x = 0.8 and 1.1 m over 2-3 s (before that reflection
+// comes back), must be the target's. The flap's particles turn about the hinge by atan(X/d) of the displacement
+// X at the still water level.
+TEST(Motion, FlapMakesTheWaveLinearTheoryAsksFor) {
+    const double dp = 0.02, depth = 0.2, H = 0.04, T = 1.0, xa = 0.8, xb = 1.1;
+    const RegularWaveSpec spec{1, depth, H, T, 0, 0, 0, 1, 1, 9.81};
+    const double kw = PistonRegular(spec).waveNumber();
+    auto flume = [&](const std::string& name, bool flap) {
+        test::BoxCase c(dp, true);
+        c.tankWalls({0, 0, 0}, {3.0, 0, 0.4}, 2);
+        c.movingBlock({0.04, 0, dp}, {0.08, 0, 0.36});
+        c.fluidBlock({0.1, 0, dp}, {3.0 - dp, 0, depth});
+        for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.01"},
+                            {"ViscoBoundFactor", "0"}, {"DensityDT", "2"}, {"DensityDTvalue", "0.1"},
+                            {"SavePosDouble", "1"}})
+            c.parameter(k, v);
+        c.parameter("TimeMax", "3");
+        c.parameter("TimeOut", "0.05");
+        c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
+        const std::string common = R"(<mkbound value="1"/><waveorder value="1"/><depth value="0.2"/>
+            <waveheight value="0.04"/><waveperiod value="1"/><ramp value="1"/>)";
+        c.executionXml("<special><wavepaddles>" +
+                       (flap ? "<flap>" + common + R"(<variabledraft value="0"/><flapaxis0 x="0.06" y="-1" z="0"/>
+                                <flapaxis1 x="0.06" y="1" z="0"/></flap>)"
+                             : "<piston>" + common + "</piston>") +
+                       "</wavepaddles></special>");
+        const std::string dir = test::scratchDir("flap_" + name).string();
+        RunOptions o;
+        o.casePath = c.write(dir, name);
+        o.outDir = dir + "/out";
+        RunSummary s = Simulation(o).run();
+        EXPECT_FALSE(s.unstable) << s.stopReason;
+        const double w = 2 * M_PI / T;
+        std::complex<double> a1{0, 0}, a2{0, 0};
+        const uint32_t p0 = 40, p1 = 60;  // 2-3 s
+        for (uint32_t p = p0; p < p1; ++p) {
+            const std::string f = dir + "/out/data/" + partFileName(p);
+            const auto e = std::exp(std::complex<double>(0, w * PartDataFile::open(f).state().timeStep));
+            a1 += (levelAt(f, xa, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
+            a2 += (levelAt(f, xb, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
+        }
+        a1 *= 2.0 / double(p1 - p0), a2 *= 2.0 / double(p1 - p0);
+        const std::complex<double> i(0, 1);
+        const auto e11 = std::exp(i * kw * xa), e12 = std::exp(-i * kw * xa), e21 = std::exp(i * kw * xb),
+                   e22 = std::exp(-i * kw * xb);
+        const auto det = e11 * e22 - e12 * e21;
+        // The paddle's top particle at Part 45 (a crest of its motion) against its rest position: its angle about
+        // the hinge (0.06, 0).
+        double turned = 0, time = 0;
+        if (flap) {
+            const auto rest = positionsById(dir + "/out/data/" + partFileName(0));
+            const std::string f45 = dir + "/out/data/" + partFileName(45);
+            const auto now = positionsById(f45);
+            time = PartDataFile::open(f45).state().timeStep;
+            uint32_t top = 0;
+            for (const auto& [id, p] : rest)
+                if (p.x > 0.059 && p.x < 0.061 && p.z > rest.at(top).z) top = id;
+            turned = std::atan2(now.at(top).x - 0.06, now.at(top).z) - std::atan2(rest.at(top).x - 0.06, rest.at(top).z);
+        }
+        return std::tuple{std::abs((a1 * e22 - a2 * e12) / det), std::abs((e11 * a2 - e21 * a1) / det), turned, time};
+    };
+    const auto [incF, refF, turned, time] = flume("Flap", true);
+    const auto [incP, refP, unused1, unused2] = flume("Piston", false);
+    const FlapRegular theory(spec, 0);
+    std::printf("incident amplitude at 2-3 s: flap %.5f m (reflected %.5f), piston %.5f m (reflected %.5f), target "
+                "%.3f; flap stroke %.5f m against the piston's %.5f; angle at t=%.4f %.6f rad (theory %.6f)\n",
+                incF, refF, incP, refP, 0.5 * H, theory.stroke(), PistonRegular(spec).stroke(), time, turned,
+                theory.angle(time));
+    EXPECT_NEAR(theory.stroke() / PistonRegular(spec).stroke(), 1.85, 0.01);
+    EXPECT_NEAR(turned, theory.angle(time), 1e-6);
+    EXPECT_GT(std::fabs(turned), 0.15);  // at its largest: atan(S/2 / d) = 0.18 rad
+    // Measured (2-core CPU): flap 0.0194 m, piston 0.0166 m. At 10 particles per depth the piston loses more: its
+    // foot slides along the bed, where the flap's hinge stays put.
+    EXPECT_NEAR(incF, 0.5 * H, 0.1 * 0.5 * H);
+    EXPECT_NEAR(incP, 0.5 * H, 0.25 * 0.5 * H);
+    EXPECT_GT(incF, incP);
 }

@@ -9,6 +9,7 @@
 #include "coast/case_xml.h"
 #include "coast/error.h"
 #include "coast/particle_files.h"
+#include "physics/flap_regular.h"
 #include "physics/piston_regular.h"
 #include "solver/boundary_motion.h"
 #include "test_support.h"
@@ -188,8 +189,9 @@ TEST(PistonRegular, RefusesWhatItDoesNotModel) {
         }
         return std::string("accepted");
     };
-    EXPECT_NE(message("piston>", "flap>").find("wave paddle <flap> is not supported yet"), std::string::npos)
-        << message("piston>", "flap>");
+    EXPECT_NE(message("piston>", "piston_spectrum>").find("wave paddle <piston_spectrum> is not supported yet"),
+              std::string::npos)
+        << message("piston>", "piston_spectrum>");
     EXPECT_NE(message("<waveorder value=\"2\"", "<waveorder value=\"3\"").find("waveorder must be 1 or 2"),
               std::string::npos);
     EXPECT_NE(message("<pistondir", "<wavedir value=\"1\" /><pistondir").find("unknown element in <piston>"),
@@ -203,4 +205,98 @@ TEST(PistonRegular, RefusesWhatItDoesNotModel) {
     BoundaryMotion m = load("<startawas value=\"6\"", "<startawas value=\"2.5\"");
     EXPECT_TRUE(m.hasAwas());
     EXPECT_DOUBLE_EQ(m.awasStart(), 2.5);
+}
+
+// The flap's transfer function against the integral it comes from (Simpson's rule over the depth), for a hinge
+// on the bed, below it and above it, and its limits: a flap in shallow water makes H/S = kd/2, half a piston's kd;
+// a hinge far below the bed is a piston.
+TEST(FlapRegular, TransferFunctionIsItsIntegral) {
+    const double d = 0.66, k = 2.3;
+    for (double l : {0.0, 0.3, -0.1}) {
+        const int n = 2000;
+        const double lo = std::fmax(0.0, -l);  // s = z + d from the bed (or the hinge) to the surface
+        double sum = 0;
+        for (int i = 0; i <= n; ++i) {
+            const double sv = lo + (d - lo) * i / n;
+            const double f = (sv + l) / (d + l) * std::cosh(k * sv);
+            sum += f * (i == 0 || i == n ? 1 : (i % 2 ? 4 : 2));
+        }
+        const double integral = sum * (d - lo) / (3 * n);
+        const double expected = 4 * k * std::sinh(k * d) * integral / (std::sinh(2 * k * d) + 2 * k * d);
+        EXPECT_NEAR(flapHeightToStroke(k, d, l), expected, 1e-10) << "hinge " << l << " m below the bed";
+    }
+    const double kd = 1.5;
+    EXPECT_NEAR(flapHeightToStroke(kd / 0.66, 0.66, 0),
+                4 * std::sinh(kd) * (kd * std::sinh(kd) - std::cosh(kd) + 1) / (kd * (std::sinh(2 * kd) + 2 * kd)), 1e-12);
+    EXPECT_NEAR(flapHeightToStroke(0.001 / 0.66, 0.66, 0) / 0.001, 0.5, 1e-3);
+    EXPECT_NEAR(pistonHeightToStroke(0.001) / 0.001, 1.0, 1e-3);
+    EXPECT_NEAR(flapHeightToStroke(k, d, 1e5), pistonHeightToStroke(k * d), 1e-4);
+    EXPECT_NEAR(flapHeightToStroke(20 / d, d, 0), 2 * (1 - 1 / 20.0), 1e-6);  // deep water: 2 (1 - 1/kd)
+}
+
+// main_08's flap (H 0.15 m, T 2 s, d 0.66 m, hinge on the bed) taken at first order: the stroke at the still water
+// level is H over the transfer function and the angle is atan(X / d) of that level's displacement.
+TEST(FlapRegular, StrokeAndAngle) {
+    RegularWaveSpec s{1, 0.66, 0.15, 2.0, 0, 0, 0, 1, 1, 9.81};
+    FlapRegular f(s, 0);
+    const double k = linearWaveNumber(M_PI, 0.66, 9.81);
+    EXPECT_NEAR(f.stroke(), 0.15 / flapHeightToStroke(k, 0.66, 0), 1e-12);
+    EXPECT_GT(f.stroke(), PistonRegular(s).stroke());  // a flap moves the bed's water less
+    const double t = 3.3;  // after the ramp
+    const double x = 0.5 * f.stroke() * std::sin(M_PI * t);
+    EXPECT_NEAR(f.surfaceMotion().displacement(t), x, 1e-12);
+    EXPECT_NEAR(f.angle(t), std::atan(x / 0.66), 1e-12);
+    const double e = 1e-6;
+    EXPECT_NEAR(f.angularVelocity(t), (f.angle(t + e) - f.angle(t - e)) / (2 * e), 1e-7);
+    EXPECT_EQ(f.angle(-1), 0);
+    FlapRegular low(s, 0.2);  // a hinge 0.2 m below the bed: a longer arm, a smaller angle for a smaller stroke
+    EXPECT_LT(low.stroke(), f.stroke());
+    EXPECT_NEAR(low.angle(t), std::atan(0.5 * low.stroke() * std::sin(M_PI * t) / 0.86), 1e-12);
+}
+
+// DualSPHysics's main_08 flap beach as the real GenCase wrote it: refused for what sphcore does not generate
+// (second order, the motion file), read once first order and no motion file are asked for.
+TEST(FlapRegular, ReadsMain08AndRefusesWhatItDoesNotModel) {
+    COAST_REQUIRE_REFERENCE();
+    const std::string name = "main_08_CaseFlapBeach_REG";
+    std::string text;
+    {
+        std::ifstream f(test::referenceDir() / "gencase_examples" / name / (name + ".xml"));
+        std::stringstream ss;
+        ss << f.rdbuf();
+        text = ss.str();
+    }
+    auto edit = [](std::string t, const std::string& from, const std::string& to) {
+        const auto at = t.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) t.replace(at, from.size(), to);
+        return t;
+    };
+    auto message = [&](const std::string& t) {
+        auto p = test::scratchDir("flap_read") / "case.xml";
+        std::ofstream(p) << t;
+        try {
+            CaseXml xml = CaseXml::load(p.string());
+            std::vector<std::string> warnings;
+            BoundaryMotion m(xml, warnings);
+            return m.describe().empty() ? std::string("no motion") : m.describe().front();
+        } catch (const FormatError& e) {
+            return std::string(e.what());
+        }
+    };
+    std::string e = message(text);
+    EXPECT_NE(e.find(":82: <savemotion>: a flap's motion file is not written by sphcore yet"), std::string::npos) << e;
+    const std::string noFile = edit(text, "<savemotion", "<_savemotion");
+    e = message(noFile);
+    EXPECT_NE(e.find(":71: <waveorder>: second-order waves from a flap are not generated by sphcore yet"),
+              std::string::npos) << e;
+    const std::string ok = edit(noFile, "<waveorder value=\"2\"", "<waveorder value=\"1\"");
+    e = message(ok);
+    EXPECT_NE(e.find("flap mkbound 10: regular waves of order 1, H 0.15 m, T 2 s, depth 0.66 m"), std::string::npos) << e;
+    e = message(edit(ok, "<flapaxis1 x=\"0\" y=\"1\"", "<flapaxis1 x=\"0\" y=\"-1\""));
+    EXPECT_NE(e.find("flapaxis0 and flapaxis1 must differ"), std::string::npos) << e;
+    e = message(edit(ok, "<variabledraft value=\"0.0\"", "<variabledraft value=\"-0.7\""));
+    EXPECT_NE(e.find("the hinge must lie below the still water level"), std::string::npos) << e;
+    e = message(edit(ok, "<phase value=\"0\"", "<pistondir x=\"1\" /><phase value=\"0\""));
+    EXPECT_NE(e.find("unknown element in <flap>"), std::string::npos) << e;
 }
