@@ -5,7 +5,8 @@
 # with -solver only NAME/bin/sphcore, for a tree that is timed but not tested (a call carries 64 MiB at most);
 # with -study NAME/bin holds the coastal-forest study (coastal-forest, gencase, sphcore, runup, measuretool) and
 # NAME/lib their libraries (VTK's among them); with -validate NAME/bin holds bench/validate's binary, NAME/lib its
-# libraries and NAME/reference/experiments the measured data it compares with (from ../shared; never committed).
+# libraries and NAME/reference/experiments the measured data it compares with, and reference/gencase_examples the floating cylinder's
+# case and curves (from ../shared; never committed).
 # bench/gpu_call.sh unpacks and runs them. .devrun is ignored (.gitignore): name its files in the call's `carry`.
 #   [COAST_DEVRUN=dir] bench/gpu_stage.sh NAME [BUILD_DIR] [-tools|-solver|-study|-validate]
 set -euo pipefail
@@ -31,7 +32,9 @@ cp "$build/sphcore/sphcore" "$stage/$name/bin/"
 if [[ $tools == -tools || $tools == -study || $tools == -validate ]]; then
   if [[ $tools == -tools ]]; then bins=("$build/gencase/gencase" "$build/tools/partstats" "$build/bench/dambreak_box" "$build/postproc/measuretool")
   elif [[ $tools == -validate ]]; then bins=("$build/bench/validation/validate")
-    mkdir -p "$stage/$name/reference" && cp -r "$root/../shared/reference/experiments" "$stage/$name/reference/"
+    mkdir -p "$stage/$name/reference/gencase_examples" && cp -r "$root/../shared/reference/experiments" "$stage/$name/reference/"
+    # The floating cylinder's case and its reference curves, as the real GenCase's corpus holds them.
+    cp -r "$root/../shared/reference/gencase_examples/main_11_CaseFloatingSphereVal2D" "$stage/$name/reference/gencase_examples/"
   else bins=("$build/gencase/gencase" "$build/postproc/runup" "$build/postproc/measuretool" "$build/study/coastal_forest/coastal-forest"); fi
   cp "${bins[@]}" "$stage/$name/bin/"
   mkdir -p "$stage/$name/lib"

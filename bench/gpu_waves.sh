@@ -8,11 +8,16 @@
 # $OUT): results.tar.xz (logs, paddle and AWAS files, <run>_Elevation.csv) and main_10's every tenth Part.
 # Stage "float" runs others_MotionFloating (two sinking bodies) for 0.2 s and keeps its PartFloatInfo.ibi4, to
 # compare with the real solver's (CASEDIR must then hold that case too).
+# Stage "flap" runs main_08_CaseFlapBeach_REG (a flap, 0.66 m of water, a 1:10 beach from x = 9 m) taken at first
+# order without its motion file (sphcore's flap makes first-order waves only) for 15 s, with gauges every 1 m
+# over x = 1-8 m; stage "damp" runs main_10 without AWAS for TDAMP seconds with and without a damping zone
+# (x = 6.5-8.5 m, redumax 10, to the wall at 9 m) under COAST_GPU_PHASES=1: the zone's cost per step and the
+# reflection it takes away.
 # STAGES picks the parts (default "tests m10 awas m06"); TESTS the GPU tests' filter.
-#   [TLONG=30] [STAGES="..."] [TESTS=filter] bench/gpu_waves.sh PACK.tar.xz CASEDIR OUTDIR
+#   [TLONG=30] [TDAMP=10] [STAGES="..."] [TESTS=filter] bench/gpu_waves.sh PACK.tar.xz CASEDIR OUTDIR
 set -uo pipefail
 [[ $# -eq 3 ]] || { echo "usage: $0 PACK.tar.xz CASEDIR OUTDIR" >&2; exit 2; }
-pack=$1 cases=$2 out=$3 tlong=${TLONG:-30} stages=" ${STAGES:-tests m10 awas m06} "
+pack=$1 cases=$2 out=$3 tlong=${TLONG:-30} tdamp=${TDAMP:-10} stages=" ${STAGES:-tests m10 awas m06} "
 on() { [[ $stages == *" $1 "* ]]; }
 name=$(basename "$pack" .tar.xz)
 mkdir -p /tmp/m "$out" && tar xJf "$pack" -C /tmp/m || exit 1
@@ -56,6 +61,26 @@ if on m06; then
   tail -3 "$res/m06.log"
   gauges m06 6
   keep m06
+fi
+if on flap; then
+  m08=main_08_CaseFlapBeach_REG
+  sed -e 's/<waveorder value="2"/<waveorder value="1"/' -e 's/<savemotion /<_savemotion /' "$cases/$m08.xml" > "$work/flap.xml" &&
+    xz -dc "$cases/$m08.bi4.xz" > "$work/flap.bi4" || exit 1
+  "$bin/sphcore" -gpu "$work/flap" "$work/flap_run" -tmax:15 -tout:0.05 -svres > "$res/flap.log" 2>&1
+  tail -3 "$res/flap.log"
+  "$bin/measuretool" -dirdata "$work/flap_run/data" "-pointsdef:ptls[x=1:1:8,y=0:0:1,z=0.4:0.005:121]" -vars:-all \
+    -elevation -savecsv "$res/flap" -quiet
+  keep flap_run
+fi
+if on damp; then
+  zone='<damping><dampingzone><limitmin x="6.5" y="0" z="0"/><limitmax x="8.5" y="0" z="0"/><overlimit value="1"/><redumax value="10"/></dampingzone></damping>'
+  sed "s|</wavepaddles>|</wavepaddles>$zone|" "$work/noawas.xml" > "$work/damped.xml" && cp "$work/noawas.bi4" "$work/damped.bi4"
+  for r in noawas damped; do
+    COAST_GPU_PHASES=1 "$bin/sphcore" -gpu "$work/$r" "$work/d_$r" -tmax:$tdamp -tout:0.1 -svres > "$res/d_$r.log" 2>&1
+    tail -3 "$res/d_$r.log"
+    gauges d_$r 8
+    keep d_$r
+  done
 fi
 if on float; then
   ft=others_MotionFloating_CaseMotionFloating

@@ -2,7 +2,7 @@
 // against its reference, into docs/validation.md
 // with error-against-cost plots; --quick is the CI subset (coarser dp, shorter still water) whose pass marks
 // make the exit status.
-//   validate [--quick] [--gpu] [--only=still,dam,solitary,runup] [--dp=LIST] [--boundary=dbc|mdbc] [--save=FILE.tsv] [--with=FILE.tsv,...] [--work=DIR] [--doc=FILE.md] [--plots=DIR] [--machine=TEXT] [--commit=HASH]
+//   validate [--quick] [--gpu] [--only=still,dam,solitary,runup,floating] [--dp=LIST] [--boundary=dbc|mdbc] [--save=FILE.tsv] [--with=FILE.tsv,...] [--work=DIR] [--doc=FILE.md] [--plots=DIR] [--machine=TEXT] [--commit=HASH]
 #include <chrono>
 #include <functional>
 #include <cstdio>
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
         CommandLine cl(argc, argv);
         cl.checkKnown({"quick", "gpu", "work", "doc", "plots", "machine", "commit", "only", "dp", "boundary", "save", "with", "help", "h"});
         if (cl.has("help") || cl.has("h")) {
-            std::cout << "validate [--quick] [--gpu] [--only=still,dam,solitary,runup] [--dp=LIST] [--boundary=dbc|mdbc] [--save=FILE.tsv] [--with=FILE.tsv,...] [--work=DIR] [--doc=FILE.md] [--plots=DIR] "
+            std::cout << "validate [--quick] [--gpu] [--only=still,dam,solitary,runup,floating] [--dp=LIST] [--boundary=dbc|mdbc] [--save=FILE.tsv] [--with=FILE.tsv,...] [--work=DIR] [--doc=FILE.md] [--plots=DIR] "
                          "[--machine=TEXT] [--commit=HASH]\n";
             return 0;
         }
@@ -101,11 +101,11 @@ int main(int argc, char** argv) {
         const std::vector<double> damDp = dps(quick ? std::vector<double>{0.05, 0.025} : std::vector<double>{0.05, 0.025, 0.0125});
         const double stillTime = quick ? 5 : 10;
         // --only=still,dam,solitary,runup: a subset of the cases (all by default; none: only the runs of --with).
-        const std::string only = cl.value("only").value_or("still,dam,solitary,runup");
+        const std::string only = cl.value("only").value_or("still,dam,solitary,runup,floating");
         auto wanted = [&](const std::string& k) { return ("," + only + ",").find("," + k + ",") != std::string::npos; };
         for (const std::string& k : commaList(only))
-            if (k != "still" && k != "dam" && k != "solitary" && k != "runup" && k != "none")
-                throw UsageError("validate: --only: expected still, dam, solitary, runup or none, not '" + k + "'");
+            if (k != "still" && k != "dam" && k != "solitary" && k != "runup" && k != "floating" && k != "none")
+                throw UsageError("validate: --only: expected still, dam, solitary, runup, floating or none, not '" + k + "'");
         struct Job {
             std::string label;
             std::function<ValidationRun()> run;
@@ -144,6 +144,14 @@ int main(int argc, char** argv) {
                         jobs.push_back({"solitary run-up 2-D H/d 0.3 " + std::string(mdbc ? "mDBC" : "DBC") +
                                             (smooth ? " smooth beach" : "") + " dp " + dpName(dp),
                                         [=, &setup, &synolakis] { return solitaryRunUp2D(dp, 0.3, mdbc, smooth, synolakis, setup); }});
+        // DualSPHysics's falling-cylinder validation case from the real GenCase's files (the full run on the GPU only:
+        // 227,509 particles, hours on two cores).
+        const fs::path sphere =
+            test::referenceDir().empty() ? fs::path() : test::referenceDir() / "gencase_examples" / "main_11_CaseFloatingSphereVal2D";
+        if (wanted("floating") && !quick && setup.gpu && dpList.empty() && fs::exists(sphere))
+            jobs.push_back({"floating cylinder 2-D dp 0.025", [=, &setup] { return floatingCylinder2D(sphere.string(), setup); }});
+        if (wanted("floating") && !setup.gpu && cl.value("only"))
+            std::cerr << "validate: the floating cylinder (227,509 particles) runs with --gpu only: left out\n";
         // --with=FILE,...: runs an earlier invocation kept with --save, reported beside this one's.
         std::vector<ValidationRun> runs;
         for (const std::string& file : commaList(cl.value("with").value_or("")))

@@ -52,10 +52,11 @@ std::string number(double v) {
 }
 
 ValidationRun runOf(const std::string& caseName, bool mdbc, double dp, const std::string& base, const std::string& out,
-                    const RunSetup& setup) {
+                    const RunSetup& setup, double tmax = -1) {
     RunOptions o;
     o.casePath = base;
     o.outDir = out;
+    o.tmax = tmax;
     o.quiet = true;
     o.gpu = setup.gpu;
     // The solver's own log goes to its Run.out; the console keeps validate's one line per run.
@@ -323,6 +324,89 @@ ValidationRun damBreak3DAgainstDualSPHysics(const std::string& referenceDir, con
         const sph::FlowMetrics theirs = sph::flowMetrics(referenceDir + "/data/" + partFileName(part), mass);
         r.errors.push_back({"front at " + number(0.1 * part) + " s", 100 * (ours.frontX999 - theirs.frontX999) / theirs.frontX999});
         if (part == 3) r.errors.push_back({"kinetic energy at 0.3 s", 100 * (ours.kinetic - theirs.kinetic) / theirs.kinetic});
+    }
+    return r;
+}
+
+namespace {
+
+// (T, value) rows of one of main_11's reference files: two lines of heading, then two numbers a line.
+std::vector<std::pair<double, double>> readSphereReference(const fs::path& path) {
+    std::ifstream f(path);
+    if (!f) throw std::runtime_error("cannot open " + path.string());
+    std::vector<std::pair<double, double>> rows;
+    std::string line;
+    for (int k = 0; k < 2; ++k) std::getline(f, line);
+    double a, b;
+    while (f >> a >> b) rows.push_back({a, b});
+    if (rows.size() < 10) throw std::runtime_error(path.string() + ": expected a table of (T, value) rows");
+    return rows;
+}
+
+// Linear interpolation in (x, y) rows sorted by x.
+double interpolate(const std::vector<std::pair<double, double>>& r, double x) {
+    auto it = std::lower_bound(r.begin(), r.end(), x, [](const auto& p, double v) { return p.first < v; });
+    if (it == r.begin()) return it->second;
+    if (it == r.end()) return r.back().second;
+    const auto& [x1, y1] = *it;
+    const auto& [x0, y0] = *(it - 1);
+    return y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+}
+
+}  // namespace
+
+ValidationRun floatingCylinder2D(const std::string& caseDir, const RunSetup& setup) {
+    const std::string name = "main_11_CaseFloatingSphereVal2D";
+    const fs::path src(caseDir);
+    const std::string dir = (fs::path(setup.workDir) / "floating_cylinder_2d").string();
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::copy_file(src / (name + ".xml"), dir + "/Case.xml");
+    const std::string unpack = "xz -dc '" + (src / (name + ".bi4.xz")).string() + "' > '" + dir + "/Case.bi4'";
+    if (std::system(unpack.c_str()) != 0) throw std::runtime_error("cannot unpack " + name + ".bi4.xz");
+    const double g = 9.81, R = 1.0, release = 1.0, z0 = 14.0, scale = std::sqrt(g / R);
+    ValidationRun r = runOf("floating cylinder 2-D", false, 0.025, dir + "/Case", dir + "/out", setup, release + 8.0 / scale);
+    r.variant = "DBC (DualSPHysics's case)";
+    r.description =
+        "DualSPHysics's floating-body validation case main_11_CaseFloatingSphereVal2D, the real GenCase's Case.xml and "
+        "Case.bi4 unchanged (227,509 particles, dp 0.025; Wendland, laminar+SPS, Fourtakas density diffusion, "
+        "Symplectic, DBC): a 2-D cylinder of radius R = 1 m and 1.2 times the water's density, half submerged in a "
+        "tank 10 m wide and 14 m deep (periodic in x), held still for FtPause = 1 s and then let fall. References: the "
+        "two curves the case ships with, Fekken (2004, a numerical model) and Moyo & Greenhow (2000), which differ by "
+        "1.4 R at the end. *fall rms*: the rms of (z - z0)/R against each's over its T = t sqrt(g/R) in [0, 7.8], in % "
+        "of R; *velocity rms*: the same for v / sqrt(g R); *fall at T 7.8*: ours against each's there.";
+    if (!r.stable) return r;
+    // Centre and velocity of the body at every Part, from FloatingMotion.csv (time, part, mkbound, centre, velocity).
+    std::vector<std::pair<double, double>> fall, speed;
+    {
+        std::ifstream f(dir + "/out/FloatingMotion.csv");
+        std::string line;
+        std::getline(f, line);
+        while (std::getline(f, line)) {
+            std::vector<double> v;
+            std::stringstream in(line);
+            for (std::string c; std::getline(in, c, ';');) v.push_back(std::stod(c));
+            if (v.size() < 9 || v[0] < release - 1e-9) continue;
+            fall.push_back({(v[0] - release) * scale, (v[5] - z0) / R});
+            speed.push_back({(v[0] - release) * scale, v[8] / std::sqrt(g * R)});
+        }
+    }
+    if (fall.size() < 20) throw std::runtime_error(dir + "/out/FloatingMotion.csv: too few rows after the release");
+    const std::pair<const char*, const char*> refs[] = {{"Fekken", "Fekken2004"}, {"Moyo & Greenhow", "Moyo&Greenhow2000"}};
+    for (const auto& [label, file] : refs) {
+        const auto d = readSphereReference(src / ("EXP_FloatingSphereVal2D_Displacement_" + std::string(file) + ".txt"));
+        const auto v = readSphereReference(src / ("EXP_FloatingSphereVal2D_Velocity_" + std::string(file) + ".txt"));
+        auto rms = [&](const std::vector<std::pair<double, double>>& ref, const std::vector<std::pair<double, double>>& ours) {
+            double s = 0;
+            int n = 0;
+            for (const auto& [T, y] : ref)
+                if (T <= 7.8) s += std::pow(interpolate(ours, T) - y, 2), ++n;
+            return 100 * std::sqrt(s / std::max(n, 1));
+        };
+        r.errors.push_back({std::string("fall rms vs ") + label, rms(d, fall)});
+        r.errors.push_back({std::string("velocity rms vs ") + label, rms(v, speed)});
+        const double theirs = interpolate(d, 7.8), ours = interpolate(fall, 7.8);
+        r.errors.push_back({std::string("fall at T 7.8 vs ") + label, 100 * (ours - theirs) / std::fabs(theirs)});
     }
     return r;
 }

@@ -72,6 +72,14 @@ ValidationRun solitaryRunUp2D(double dp, double heightRatio, bool mdbc, bool smo
 // 0.3 s and the fluid's kinetic energy at 0.3 s.
 ValidationRun damBreak3DAgainstDualSPHysics(const std::string& referenceDir, const RunSetup& setup);
 
+// DualSPHysics's floating-body validation case main_11_CaseFloatingSphereVal2D (the real GenCase's files in
+// `caseDir`: a 2-D cylinder of radius R = 1 m, 1.2 times as dense as water, released half submerged after FtPause
+// = 1 s in a 10 m wide tank, periodic in x; 227,509 particles, dp 0.025), run to T = t sqrt(g/R) = 8 after the
+// release. Errors against the two references the case ships with (Fekken 2004, Moyo & Greenhow 2000): the rms of
+// the centre's fall against each's over its T in [0, 7.8], in % of R, and of the fall velocity, in % of sqrt(g R);
+// and the fall at T = 7.8 against each's. GPU only in practice (hours on two cores).
+ValidationRun floatingCylinder2D(const std::string& caseDir, const RunSetup& setup);
+
 // The experiment's fronts; empty when the file is absent.
 std::vector<std::pair<double, double>> readKoshizukaOka(const std::string& path);
 

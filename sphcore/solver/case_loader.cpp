@@ -63,8 +63,6 @@ LoadedCase loadCase(const std::string& casePath, const std::string& restartPart)
             throw FormatError(restartPart, "PART item",
                               "a restart of a case with floating bodies is not supported yet (the bodies' state is not "
                               "read back from the Part files)");
-        if (lc.config.periodic.x || lc.config.periodic.y || lc.config.periodic.z)
-            throw FormatError(xmlPath, "<parameters>", "floating bodies in a periodic domain are not supported yet");
     }
 
     const PartDataFile* src = &cf;
@@ -151,6 +149,7 @@ LoadedCase loadCase(const std::string& casePath, const std::string& restartPart)
     if (!lc.floating.empty()) {
         s.bodyById = lc.floating.bodyById(nbound);
         for (double m : lc.floating.particleMasses()) s.bodyMassp.push_back(float(m));
+        lc.floating.keepClearOfPeriodicSides(makeSimulationGrid(lc.config), s, 2 * lc.config.h);
     }
     if (!lc.config.mdbc) {  // checked all the same: nothing in it is silently passed over
         std::vector<Vec3f> unused;

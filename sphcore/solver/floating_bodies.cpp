@@ -183,6 +183,40 @@ std::vector<std::string> FloatingBodies::describe() const {
     return out;
 }
 
+void FloatingBodies::keepClearOfPeriodicSides(const CellGrid& grid, const ParticleState& s, double margin) {
+    if (!grid.periodic()) return;
+    periodicGrid_ = grid;
+    periodicMargin_ = margin;
+    reach_.assign(bodies_.size(), 0.0);
+    for (size_t i = 0; i < s.nBound; ++i) {
+        const int k = s.bodyById.empty() ? -1 : s.bodyById[s.idp[i]];
+        if (k >= 0) reach_[size_t(k)] = std::max(reach_[size_t(k)], std::sqrt(norm2(s.pos[i] - bodies_[size_t(k)].state.centre)));
+    }
+    checkPeriodicSides(0);
+}
+
+void FloatingBodies::checkPeriodicSides(double t) const {
+    if (!periodicGrid_) return;
+    const CellGrid& g = *periodicGrid_;
+    for (size_t k = 0; k < bodies_.size(); ++k) {
+        const Vec3d c = bodies_[k].state.centre;
+        const double r = reach_[k] + periodicMargin_;
+        auto side = [&](bool per, double centre, double lo, double len, const char* axis) {
+            if (!per || (centre - r >= lo && centre + r <= lo + len)) return;
+            char b[400];
+            std::snprintf(b, sizeof b,
+                          "floating body mkbound %u at t=%.6f s: centre %s = %.6f m with particles up to %.6f m from it "
+                          "comes within %.6f m (2h) of the periodic sides %s = %.6f and %.6f m; bodies crossing a "
+                          "periodic side are not supported",
+                          bodies_[k].mkbound, t, axis, centre, reach_[k], periodicMargin_, axis, lo, lo + len);
+            throw std::runtime_error(b);
+        };
+        side(g.perX, c.x, g.min.x, g.period.x, "x");
+        side(g.perY, c.y, g.min.y, g.period.y, "y");
+        side(g.perZ, c.z, g.min.z, g.period.z, "z");
+    }
+}
+
 void FloatingBodies::setSums(const std::vector<BodyForceSums>& sums) {
     for (size_t k = 0; k < bodies_.size(); ++k) {
         FloatingBody& b = bodies_[k];
@@ -241,6 +275,7 @@ void FloatingBodies::advanceAll(bool fromStepStart, double t, double dt, std::ve
         out.push_back(motionStep(b, b.state, e));
         b.state = e;
     }
+    checkPeriodicSides(t + dt);
 }
 
 void FloatingBodies::verletStep(double t, double dt, std::vector<RigidMotionStep>& out) { advanceAll(false, t, dt, out); }

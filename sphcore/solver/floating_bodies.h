@@ -5,6 +5,8 @@
 
 #include "../physics/floating_body.h"
 #include "../physics/rigid_motion.h"
+#include "cell_grid.h"
+#include "particle_state.h"
 #include "coast/case_xml.h"
 
 namespace coast::sph {
@@ -50,6 +52,11 @@ public:
     std::vector<double> particleMasses() const;
     std::vector<std::string> describe() const;
 
+    // Periodic domains: the bodies' particles are moved, not wrapped, so each body must keep `margin` clear of the
+    // periodic sides; its reach (the farthest of its particles from its centre, from s) is fixed here, and a step
+    // that takes it nearer stops the run with a runtime_error naming the body, the time and the side.
+    void keepClearOfPeriodicSides(const CellGrid& grid, const ParticleState& s, double margin);
+
     // The sums of the force evaluation just made (the accelerations follow from them).
     void setSums(const std::vector<BodyForceSums>& sums);
     // Verlet: the whole step from t with the accelerations of the step start.
@@ -67,7 +74,12 @@ private:
     // The particles' step from one state of the body to another.
     RigidMotionStep motionStep(const FloatingBody& b, const RigidBodyState& from, const RigidBodyState& to) const;
 
+    void checkPeriodicSides(double t) const;
+
     std::vector<FloatingBody> bodies_;
+    std::optional<CellGrid> periodicGrid_;
+    std::vector<double> reach_;
+    double periodicMargin_ = 0;
     Vec3d gravity_{0, 0, 0};
     double ftPause_ = 0;
 };

@@ -13,7 +13,7 @@ expect() {  # expect RC TEXT ARGS...: the exit status and a part of the message
 }
 expect 2 "unknown option '--quik'" --quik
 expect 2 "unexpected argument 'extra'" --quick extra
-expect 2 "--only: expected still, dam, solitary, runup or none, not 'waves'" --quick --only=still,waves
+expect 2 "--only: expected still, dam, solitary, runup, floating or none, not 'waves'" --quick --only=still,waves
 expect 2 "--dp: expected spacings in metres, not 'abc'" --dp=0.02,abc
 expect 2 "--boundary: expected dbc or mdbc, not 'x'" --boundary=x
 expect 1 "cannot read /nonexistent/runs.tsv" --only=none --with=/nonexistent/runs.tsv
