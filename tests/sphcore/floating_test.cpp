@@ -138,3 +138,42 @@ TEST(Floating, BoxOfHalfTheWatersDensityFloatsHalfUnder) {
     EXPECT_LT(xWorst, 0.005);    // the tank is symmetric about the box
     EXPECT_LT(wWorst, 0.1);
 }
+
+// A floating body in a domain periodic in x: it runs while it keeps 2h clear of the periodic sides; driven along
+// x (gravity tilted 5 m/s² along x, water and body with it) it comes to the side, and the run stops there, naming
+// the body, the time and the side, with the last state kept. A body placed across a side is refused at the start.
+TEST(Floating, PeriodicDomainsKeepTheBodiesClearOfTheSides) {
+    const double dp = 0.02;
+    auto runWith = [&](double x0, const std::string& name, RunSummary& s) {
+        test::BoxCase c(dp, true);
+        c.bottomWall({0, 0, 0}, {1.0 - dp, 0, 0}, 2);
+        c.floatingBlock({x0, 0, 0.16}, {x0 + 0.1, 0, 0.26}, 0.5);
+        c.fluidBlock({0, 0, dp}, {1.0 - dp, 0, 0.2});
+        c.gravity(5.0, 0, -9.81);
+        c.domainTop("default + 50%");
+        for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.05"},
+                            {"DensityDT", "2"}, {"XPeriodicIncZ", "0"}, {"TimeMax", "1"}, {"TimeOut", "0.05"}})
+            c.parameter(k, v);
+        const std::string dir = test::scratchDir("floating_periodic_" + name).string();
+        RunOptions o;
+        o.casePath = c.write(dir, name);
+        o.outDir = dir + "/out";
+        o.quiet = true;
+        try {
+            s = Simulation(o).run();
+        } catch (const std::runtime_error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    RunSummary s;
+    EXPECT_EQ(runWith(0.4, "Drifting", s), "");
+    ASSERT_TRUE(s.unstable);
+    EXPECT_NE(s.stopReason.find("floating body mkbound"), std::string::npos) << s.stopReason;
+    EXPECT_NE(s.stopReason.find("of the periodic sides x ="), std::string::npos) << s.stopReason;
+    // It got there: from 0.45 m to within reach + 2h of the side at 1 m (0.07 + 0.057 m), by drift, not at once.
+    EXPECT_GT(s.simTime, 0.2);
+    const std::string e = runWith(0.95, "Across", s);
+    EXPECT_NE(e.find("comes within"), std::string::npos) << e;
+    EXPECT_NE(e.find("t=0.000000 s"), std::string::npos) << e;
+}
