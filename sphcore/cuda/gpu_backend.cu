@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -301,6 +302,17 @@ public:
         }
     }
 
+    double fluidMaxZ(const MaxZColumn& col) override {
+        const double none = -double(std::numeric_limits<float>::max());
+        if (n_ <= nb_) return none;
+        CK(cudaMemsetAsync(stats_.p + kGaugeWord, 0, sizeof(float)));
+        fluidMaxZKernel<<<blocks(n_ - nb_), kBlock>>>(col, pos_.p, nb_, n_, stats_.p + kGaugeWord);
+        CK_LAUNCH("fluidMaxZ");
+        // The float offset from zmin loses what double positions hold beyond 1e-7 of it: well below dp.
+        const float v = readBack(stats_.p + kGaugeWord, 1)[0];
+        return v > 0.f ? col.zmin + double(v) - 1.0 : none;
+    }
+
     void pointVelocitySums(const std::vector<Vec3d>& points, std::vector<Vec3d>& sums) override {
         sums.assign(points.size(), Vec3d{0, 0, 0});
         if (points.empty() || n_ <= nb_) return;
@@ -554,7 +566,7 @@ private:
     float maxVel2Fluid_ = 0;
     // stats_: the three maxima of the force pass, the maximum speed of all particles, and the count of the
     // deferred exclusion check (a uint32).
-    static constexpr int kSpeedWord = 3, kFlaggedWord = 4, kStatWords = 5;
+    static constexpr int kSpeedWord = 3, kFlaggedWord = 4, kGaugeWord = 5, kStatWords = 6;
     static constexpr size_t kPinnedBytes = kStatWords * sizeof(float);
     bool deferredFlag_ = false;
     void* pinned_ = nullptr;

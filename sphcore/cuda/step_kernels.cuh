@@ -7,6 +7,7 @@
 #include "../physics/exclusion_rule.h"
 #include "../physics/floating_body.h"
 #include "../physics/rigid_motion.h"
+#include "../physics/surface_column.h"
 #include "../physics/time_integration.h"
 #include "../solver/cell_grid.h"
 #include "block_reduce.cuh"
@@ -99,6 +100,18 @@ __global__ void dampKernel(const DampingZone* zones, int nzones, const Vec3d* po
     Vec3f v = vel[i];
     for (int k = 0; k < nzones; ++k) dampVelocity(zones[k], p, v, dt);
     vel[i] = v;
+}
+
+// The maxz gauge: z - zmin + 1 of the fluid in the column, maximised (positive, so float bits order as ints).
+__global__ void fluidMaxZKernel(MaxZColumn col, const Vec3d* pos, uint32_t nb, uint32_t n, float* out) {
+    const uint32_t i = nb + blockIdx.x * blockDim.x + threadIdx.x;
+    float v = 0.f;
+    if (i < n) {
+        const Vec3d p = pos[i];
+        if (inMaxZColumn(col, p.x, p.y, p.z)) v = float(p.z - col.zmin + 1.0);
+    }
+    v = blockMax(v);
+    if (threadIdx.x == 0) atomicMaxPositive(out, v);
 }
 
 __global__ void moveKernel(const RigidMotionStep* steps, int nsteps, const uint32_t* idp, Vec3d* pos, Vec3f* vel,

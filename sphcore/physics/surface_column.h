@@ -72,4 +72,16 @@ COAST_HD void addToVelocityGauge(const Kernel& kernel, double support2, double p
     add(w * vx, w * vy, w * vz);
 }
 
+// The maxz gauge's column: a vertical cylinder of radius r about (x, y) from zmin to zmax (in 2-D a strip,
+// |dx| <= r, the plane's y left out).
+struct MaxZColumn {
+    double x = 0, y = 0, zmin = 0, zmax = 0, r = 0;
+    bool twoD = false;
+};
+COAST_HD bool inMaxZColumn(const MaxZColumn& c, double px, double py, double pz) {
+    if (pz < c.zmin || pz > c.zmax) return false;
+    const double dx = px - c.x, dy = c.twoD ? 0.0 : py - c.y;
+    return dx * dx + dy * dy <= c.r * c.r;
+}
+
 }  // namespace coast::sph

@@ -47,6 +47,8 @@ public:
     virtual void columnKernelSums(const SurfaceColumn& col, std::vector<double>& sums) = 0;
     // The fluid's Σ (m_j/ρ_j) W v_j at each point (sums is resized to points.size()): velocity gauges.
     virtual void pointVelocitySums(const std::vector<Vec3d>& points, std::vector<Vec3d>& sums) = 0;
+    // The largest z of a fluid particle in the column, or -FLT_MAX where there is none: maxz gauges.
+    virtual double fluidMaxZ(const MaxZColumn& col) = 0;
     // Floating bodies: per body, the force its particles took in the last evaluation (their pair-term mass times
     // their acceleration, gravity left out) and its moment about the body's centre.
     virtual void floatingSums(const std::vector<Vec3d>& centres, std::vector<BodyForceSums>& sums) = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "../physics/kernel_cubic_spline.h"
 #include "../physics/kernel_wendland.h"
@@ -108,6 +109,13 @@ void CpuBackend::damp(const std::vector<DampingZone>& zones, double dt) {
     #pragma omp parallel for schedule(static)
     for (long long ii = (long long)s_.nBound; ii < (long long)s_.n; ++ii)
         for (const DampingZone& z : zones) dampVelocity(z, s_.pos[size_t(ii)], s_.vel[size_t(ii)], dt);
+}
+
+double CpuBackend::fluidMaxZ(const MaxZColumn& col) {
+    double best = -double(std::numeric_limits<float>::max());
+    for (size_t i = s_.nBound; i < s_.n; ++i)
+        if (inMaxZColumn(col, s_.pos[i].x, s_.pos[i].y, s_.pos[i].z)) best = std::max(best, s_.pos[i].z);
+    return best;
 }
 
 void CpuBackend::columnKernelSums(const SurfaceColumn& col, std::vector<double>& sums) {

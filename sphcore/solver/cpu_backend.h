@@ -21,6 +21,7 @@ public:
     void symplecticCorrect(double dt) override;
     void shepard() override;
     void damp(const std::vector<DampingZone>& zones, double dt) override;
+    double fluidMaxZ(const MaxZColumn& col) override;
     void refreshTurbulence() override { eval_->refreshTurbulence(); }
     void moveBoundaries(const std::vector<RigidMotionStep>& steps) override;
     bool flagExclusions(bool) override { return true; }  // the host check is cheap: never deferred

@@ -68,7 +68,7 @@ std::string fmtRow(double t, std::initializer_list<double> v) {
 
 }  // namespace
 
-GaugeSet::GaugeSet(const CaseXml& xml, bool twoD, double dp, double massFluid) {
+GaugeSet::GaugeSet(const CaseXml& xml, bool twoD, double dp, double massFluid) : twoD_(twoD) {
     XMLElement* sp = xml.execution()->FirstChildElement("special");
     if (!sp) return;
     XMLElement* gs = sp->FirstChildElement("gauges");
@@ -85,23 +85,28 @@ GaugeSet::GaugeSet(const CaseXml& xml, bool twoD, double dp, double massFluid) {
                 if (c->Name()[0] != '_' && !commonOption(rd, c, def)) rd.fail(c, "unknown element in <default>");
             continue;
         }
-        if (n == "maxz" || n == "force" || n == "mesh")
-            rd.fail(e, "<" + n + "> gauges are not computed by sphcore yet (velocity and swl are)");
-        if (n != "velocity" && n != "swl") rd.fail(e, "unknown gauge (known: velocity, swl; maxz, force, mesh not yet)");
+        if (n == "force" || n == "mesh")
+            rd.fail(e, "<" + n + "> gauges are not computed by sphcore yet (velocity, swl and maxz are)");
+        if (n != "velocity" && n != "swl" && n != "maxz")
+            rd.fail(e, "unknown gauge (known: velocity, swl, maxz; force, mesh not yet)");
         if (e->Attribute("active") && !rd.flag(e, "active")) continue;
         Gauge g = def;
-        g.kind = n == "velocity" ? Gauge::Kind::Velocity : Gauge::Kind::Swl;
+        g.kind = n == "velocity" ? Gauge::Kind::Velocity : n == "swl" ? Gauge::Kind::Swl : Gauge::Kind::MaxZ;
         const char* nm = e->Attribute("name");
         if (!nm || !*nm) rd.fail(e, "a gauge needs a name");
         g.name = nm;
         if (!names.insert(g.name).second) rd.fail(e, "gauge name '" + g.name + "' is used twice");
-        bool havePoint = false, have0 = false, have2 = false;
+        bool havePoint = false, have0 = false, have2 = false, haveHeight = false;
+        g.distLimit = dp;  // DualSPHysics's default: coefdp 1
         double coefLimit = twoD ? 0.4 : 0.5, pointDp = -1;
         for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
             const std::string cn = c->Name();
             if (cn.empty() || cn[0] == '_' || commonOption(rd, c, g)) continue;
             if (g.kind == Gauge::Kind::Velocity && cn == "point") g.point = rd.point(c), havePoint = true;
-            else if (g.kind == Gauge::Kind::Swl && cn == "point0") g.p0 = rd.point(c), have0 = true;
+            else if (g.kind != Gauge::Kind::Velocity && cn == "point0") g.p0 = rd.point(c), have0 = true;
+            else if (g.kind == Gauge::Kind::MaxZ && cn == "height") g.height = rd.num(c, "value"), haveHeight = true;
+            else if (g.kind == Gauge::Kind::MaxZ && cn == "distlimit")
+                g.distLimit = c->Attribute("coefdp") ? rd.num(c, "coefdp") * dp : rd.num(c, "value");
             else if (g.kind == Gauge::Kind::Swl && cn == "point2") g.p2 = rd.point(c), have2 = true;
             else if (g.kind == Gauge::Kind::Swl && cn == "masslimit")
                 coefLimit = c->Attribute("coef") ? rd.num(c, "coef") : rd.num(c, "value") / massFluid;
@@ -110,6 +115,10 @@ GaugeSet::GaugeSet(const CaseXml& xml, bool twoD, double dp, double massFluid) {
             else rd.fail(c, "unknown element in <" + n + ">");
         }
         if (g.kind == Gauge::Kind::Velocity && !havePoint) rd.fail(e, "missing <point x y z>");
+        if (g.kind == Gauge::Kind::MaxZ) {
+            if (!have0 || !haveHeight) rd.fail(e, "missing <point0 x y z> or <height value>");
+            if (!(g.height > 0) || !(g.distLimit > 0)) rd.fail(e, "height and distlimit must be positive");
+        }
         if (g.kind == Gauge::Kind::Swl) {
             if (!have0 || !have2) rd.fail(e, "missing <point0> or <point2>");
             if (g.p0.x != g.p2.x || g.p0.y != g.p2.y || !(g.p2.z > g.p0.z))
@@ -143,6 +152,11 @@ void GaugeSet::update(double t, Backend& backend) {
                 points_.assign(1, g.point);
                 backend.pointVelocitySums(points_, vels_);
                 g.value = vels_[0];
+            } else if (g.kind == Gauge::Kind::MaxZ) {
+                MaxZColumn col;
+                col.x = g.p0.x, col.y = g.p0.y, col.zmin = g.p0.z, col.zmax = g.p0.z + g.height, col.r = g.distLimit;
+                col.twoD = twoD_;
+                g.value = Vec3d{g.p0.x, g.p0.y, backend.fluidMaxZ(col)};
             } else {
                 SurfaceColumn col;
                 col.x = g.p0.x, col.y = g.p0.y, col.zmin = g.p0.z, col.dz = g.dz;
@@ -158,6 +172,8 @@ void GaugeSet::update(double t, Backend& backend) {
         if (g.output && g.computed && t >= g.nextOutput - eps && t <= g.outputEnd + eps) {
             if (g.kind == Gauge::Kind::Velocity)
                 g.rows.push_back(fmtRow(t, {g.value.x, g.value.y, g.value.z, g.point.x, g.point.y, g.point.z}));
+            else if (g.kind == Gauge::Kind::MaxZ)
+                g.rows.push_back(fmtRow(t, {g.value.z, g.p0.x, g.p0.y, g.p0.z}));
             else
                 g.rows.push_back(fmtRow(t, {g.value.x, g.value.y, g.value.z, g.p0.x, g.p0.y, g.p0.z, g.p2.x, g.p2.y, g.p2.z}));
             if (g.outputDt > 0)
@@ -170,12 +186,13 @@ std::vector<std::string> GaugeSet::save(const std::string& outDir) const {
     std::vector<std::string> files;
     for (const auto& g : gauges_) {
         if (!g.output) continue;
-        const bool vel = g.kind == Gauge::Kind::Velocity;
-        std::string text = vel ? "time [s];velx [m/s];vely [m/s];velz [m/s];posx [m];posy [m];posz [m]\n"
-                               : "time [s];swlx [m];swly [m];swlz [m];pos0x [m];pos0y [m];pos0z [m];pos2x [m];pos2y [m];"
-                                 "pos2z [m]\n";
+        const bool vel = g.kind == Gauge::Kind::Velocity, maxz = g.kind == Gauge::Kind::MaxZ;
+        std::string text = vel    ? "time [s];velx [m/s];vely [m/s];velz [m/s];posx [m];posy [m];posz [m]\n"
+                           : maxz ? "time [s];zmax [m];posx [m];posy [m];posz [m]\n"
+                                  : "time [s];swlx [m];swly [m];swlz [m];pos0x [m];pos0y [m];pos0z [m];pos2x [m];pos2y [m];"
+                                    "pos2z [m]\n";
         for (const auto& r : g.rows) text += r + "\n";
-        files.push_back(outDir + "/" + (vel ? "GaugesVel_" : "GaugesSWL_") + g.name + ".csv");
+        files.push_back(outDir + "/" + (vel ? "GaugesVel_" : maxz ? "GaugesMaxZ_" : "GaugesSWL_") + g.name + ".csv");
         writeFileAtomic(files.back(), text);
     }
     return files;
@@ -188,6 +205,10 @@ std::vector<std::string> GaugeSet::describe() const {
         if (g.kind == Gauge::Kind::Velocity)
             std::snprintf(b, sizeof b, "velocity gauge %s at (%g, %g, %g), every %g s%s", g.name.c_str(), g.point.x,
                           g.point.y, g.point.z, g.computeDt, g.output ? "" : " (output false: no file)");
+        else if (g.kind == Gauge::Kind::MaxZ)
+            std::snprintf(b, sizeof b, "maxz gauge %s above (%g, %g, %g) up %g, within %g, every %g s%s", g.name.c_str(),
+                          g.p0.x, g.p0.y, g.p0.z, g.height, g.distLimit, g.computeDt,
+                          g.output ? "" : " (output false: no file)");
         else
             std::snprintf(b, sizeof b, "swl gauge %s at (%g, %g) from z %g to %g step %g, kernel sum %g, every %g s%s",
                           g.name.c_str(), g.p0.x, g.p0.y, g.p0.z, g.p2.z, g.dz, g.limit, g.computeDt,

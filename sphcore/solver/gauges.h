@@ -11,7 +11,7 @@ class Backend;
 
 // <special><gauges>: velocity and water-level (swl) gauges computed during the run at their own interval and
 // written as DualSPHysics writes them (GaugesVel_<name>.csv, GaugesSWL_<name>.csv in the output folder).
-// maxz, force and mesh gauges are refused with their line.
+// maxz gauges (GaugesMaxZ_<name>.csv) too; force and mesh gauges are refused with their line.
 class GaugeSet {
 public:
     GaugeSet() = default;
@@ -27,11 +27,12 @@ public:
     std::vector<std::string> describe() const;
 
     struct Gauge {
-        enum class Kind { Velocity, Swl } kind = Kind::Velocity;
+        enum class Kind { Velocity, Swl, MaxZ } kind = Kind::Velocity;
         std::string name;
         Vec3d point{0, 0, 0};              // velocity
         Vec3d p0{0, 0, 0}, p2{0, 0, 0};     // swl: a vertical line from p0 up to p2
         double dz = 0, limit = 0;           // swl: its step and the kernel sum taken as the surface
+        double height = 0, distLimit = 0;   // maxz: the column above p0 and its radius
         double computeDt = -1, computeStart = 0, computeEnd = -1;
         bool output = false;
         double outputDt = -1, outputStart = 0, outputEnd = -1;
@@ -42,6 +43,7 @@ public:
     };
 
 private:
+    bool twoD_ = false;  // maxz columns are strips in 2-D
     std::vector<Gauge> gauges_;
     std::vector<double> sums_;
     std::vector<Vec3d> points_, vels_;

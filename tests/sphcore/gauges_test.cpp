@@ -10,6 +10,7 @@
 #include "box_case.h"
 #include "coast/case_xml.h"
 #include "coast/error.h"
+#include "coast/particle_files.h"
 #include "solver/gauges.h"
 #include "solver/simulation.h"
 #include "test_support.h"
@@ -103,6 +104,51 @@ TEST(Gauges, DamBreakVelocityAndLevelAgreeWithMeasuretool) {
     EXPECT_LT(swl[4][3], swl[0][3]);    // the column of water at x = 0.2 falls as the dam breaks
 }
 
+// maxz gauges in the same dam break: the highest fluid particle within distlimit of the line above point0, at every
+// output, against that maximum taken from the Part files written at the same steps; a column the water has not
+// reached gives DualSPHysics's no-data value, -3.40282e+38.
+TEST(Gauges, MaxZFollowsTheHighestParticleOfItsColumn) {
+    const double dp = 0.02;
+    test::BoxCase c = damBreak(dp);
+    c.executionXml(R"(<special><gauges><default><output value="true"/></default>
+        <maxz name="Column"><point0 x="0.2" y="0" z="0"/><height value="1"/></maxz>
+        <maxz name="Far"><point0 x="1.5" y="0" z="0"/><height value="0.5"/><distlimit coefdp="2"/></maxz>
+        </gauges></special>)");
+    const std::string dir = test::scratchDir("gauges_maxz").string();
+    RunOptions o;
+    o.casePath = c.write(dir, "Dam");
+    o.outDir = dir + "/out";
+    o.quiet = true;
+    RunSummary s = Simulation(o).run();
+    ASSERT_FALSE(s.unstable) << s.stopReason;
+    EXPECT_EQ(firstLine(dir + "/out/GaugesMaxZ_Column.csv"), "time [s];zmax [m];posx [m];posy [m];posz [m]");
+    const auto col = csvRows(dir + "/out/GaugesMaxZ_Column.csv", 1), far = csvRows(dir + "/out/GaugesMaxZ_Far.csv", 1);
+    ASSERT_EQ(col.size(), 5u);
+    ASSERT_EQ(far.size(), 5u);
+    for (uint32_t k = 0; k < 5; ++k) {
+        PartDataFile f = PartDataFile::open(dir + "/out/data/" + partFileName(k));
+        std::vector<uint32_t> idp(f.count());
+        std::vector<double> pos(3 * f.count());
+        f.readIdp(idp);
+        f.readPos(std::span<double>(pos));
+        double top = -1, farTop = -1;
+        for (size_t i = 0; i < idp.size(); ++i) {
+            if (idp[i] < c.boundaryCount()) continue;
+            const double x = pos[3 * i], z = pos[3 * i + 2];
+            if (std::fabs(x - 0.2) <= dp && z <= 1) top = std::max(top, z);
+            if (std::fabs(x - 1.5) <= 2 * dp && z <= 0.5) farTop = std::max(farTop, z);
+        }
+        EXPECT_NEAR(col[k][0], f.state().timeStep, 1e-6);
+        EXPECT_NEAR(col[k][1], top, 1e-6) << "part " << k;  // the Part keeps floats unless SavePosDouble
+        EXPECT_DOUBLE_EQ(col[k][2], 0.2);
+        if (farTop < 0) EXPECT_EQ(far[k][1], -3.40282e+38) << "part " << k;
+        else EXPECT_NEAR(far[k][1], farTop, 1e-6) << "part " << k;
+    }
+    EXPECT_NEAR(col[0][1], 0.3, 0.5 * dp);  // the column's top row at the start
+    EXPECT_LT(col[4][1], col[0][1] - 0.05);  // the column falls as the dam breaks
+    EXPECT_EQ(far[0][1], -3.40282e+38);      // no water at x = 1.5 m at first
+}
+
 TEST(Gauges, WhatIsNotComputedIsRefusedWithItsLine) {
     const double dp = 0.05;
     auto message = [&](const std::string& gauges) {
@@ -117,7 +163,12 @@ TEST(Gauges, WhatIsNotComputedIsRefusedWithItsLine) {
         }
         return std::string("accepted");
     };
-    EXPECT_NE(message(R"(<maxz name="M"><point0 x="0" y="0" z="0"/></maxz>)").find("<maxz> gauges are not computed by sphcore yet"),
+    EXPECT_NE(message(R"(<force name="F"><target mkbound="0"/></force>)").find("<force> gauges are not computed by sphcore yet"),
+              std::string::npos);
+    EXPECT_NE(message(R"(<maxz name="M"><point0 x="0" y="0" z="0"/></maxz>)").find("missing <point0 x y z> or <height value>"),
+              std::string::npos);
+    EXPECT_NE(message(R"(<maxz name="M"><point0 x="0" y="0" z="0"/><height value="1"/><distlimit value="-1"/></maxz>)")
+                  .find("height and distlimit must be positive"),
               std::string::npos);
     EXPECT_NE(message(R"(<swl name="S"><point0 x="0" y="0" z="0"/><point2 x="1" y="0" z="1"/></swl>)").find("only vertical lines"),
               std::string::npos);
