@@ -345,6 +345,7 @@ static void pistonFlume(const std::string& name, const std::string& awas, const 
     c.executionXml("<special><wavepaddles>" + paddle + "</wavepaddles>" + damping + R"(<gauges><default><computedt value="0.02"/><output value="true"/></default>
         <velocity name="U1"><point x="1.0" y="0" z="0.2"/></velocity>
         <swl name="L1"><point0 x="1.0" y="0" z="0.1"/><point2 x="1.0" y="0" z="0.5"/><pointdp coefdp="0.25"/></swl>
+        <maxz name="Z1"><point0 x="1.0" y="0" z="0"/><height value="0.6"/></maxz>
         </gauges></special>)");
     std::string dir = test::scratchDir("gpu_" + name).string();
     std::string base = c.write(dir, "Flume");
@@ -391,7 +392,13 @@ static void pistonFlume(const std::string& name, const std::string& awas, const 
         peak = std::max(peak, std::fabs(ua[k][1]));
         dz = std::max(dz, std::fabs(la[k][3] - lb[k][3]));
     }
-    std::printf("%s gauges at 1 m: velocity %.2e m/s apart (peak %.3f), level %.2e m apart\n", name.c_str(), dv, peak, dz);
+    const auto za = rows(dir + "/cpu/GaugesMaxZ_Z1.csv"), zb = rows(dir + "/gpu/GaugesMaxZ_Z1.csv");
+    ASSERT_EQ(za.size(), zb.size());
+    double dmax = 0;
+    for (size_t k = 0; k < za.size(); ++k) dmax = std::max(dmax, std::fabs(za[k][1] - zb[k][1]));
+    std::printf("%s gauges at 1 m: velocity %.2e m/s apart (peak %.3f), level %.2e m apart, maxz %.2e m apart\n",
+                name.c_str(), dv, peak, dz, dmax);
+    EXPECT_LT(dmax, 0.1 * dp);
     // At 1 m the wave has just come (peak 0.04 m/s by 2 s) and the tank's settling oscillation, which parts the
     // backends' kinetic energies, shows in the velocity: H100 0.0100 and 0.0034 m/s apart; the level 0.13 mm.
     EXPECT_LT(dv, 0.015);
