@@ -294,6 +294,28 @@ double levelAt(const std::string& part, double x, double h, double massFluid, ui
     return levelFromColumn(sums.data(), col, 0.4, col.zmin);
 }
 
+// Incident and reflected first-harmonic complex amplitudes of period T (wave number k) from the water levels at
+// xa and xb over the Part files [p0, p1) of a 2-D flume run in `dir`, still water `depth` (Goda & Suzuki 1976).
+std::pair<std::complex<double>, std::complex<double>> twoGaugeSeparation(const std::string& dir, uint32_t p0,
+                                                                         uint32_t p1, double xa, double xb, double T,
+                                                                         double k, double depth, const test::BoxCase& c,
+                                                                         double dp) {
+    const double w = 2 * M_PI / T;
+    std::complex<double> a1{0, 0}, a2{0, 0};
+    for (uint32_t p = p0; p < p1; ++p) {
+        const std::string f = dir + "/out/data/" + partFileName(p);
+        const auto e = std::exp(std::complex<double>(0, w * PartDataFile::open(f).state().timeStep));
+        a1 += (levelAt(f, xa, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
+        a2 += (levelAt(f, xb, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
+    }
+    a1 *= 2.0 / double(p1 - p0), a2 *= 2.0 / double(p1 - p0);
+    const std::complex<double> i(0, 1);
+    const auto e11 = std::exp(i * k * xa), e12 = std::exp(-i * k * xa), e21 = std::exp(i * k * xb),
+               e22 = std::exp(-i * k * xb);
+    const auto det = e11 * e22 - e12 * e21;
+    return {(a1 * e22 - a2 * e12) / det, (e11 * a2 - e21 * a1) / det};
+}
+
 }  // namespace
 
 // AWAS against theory: a 3 m flume closed by a wall, regular waves H 0.04 m, T 1 s on 0.2 m of water (dp 0.02). The wall
@@ -327,23 +349,8 @@ TEST(Motion, AwasAbsorbsWhatTheWallSendsBack) {
         RunSummary s = Simulation(o).run();
         EXPECT_FALSE(s.unstable) << s.stopReason;
         // First-harmonic complex amplitudes at x = 1.0 and 1.3 m over parts [p0, p1), then incident and reflected.
-        const double w = 2 * M_PI / T;
         const double kw = PistonRegular(RegularWaveSpec{2, depth, H, T, 0, 0, 0, 1, 1, 9.81}).waveNumber();
-        auto separate = [&](uint32_t p0, uint32_t p1) {
-            std::complex<double> a1{0, 0}, a2{0, 0};
-            for (uint32_t p = p0; p < p1; ++p) {
-                const std::string f = dir + "/out/data/" + partFileName(p);
-                const auto e = std::exp(std::complex<double>(0, w * PartDataFile::open(f).state().timeStep));
-                a1 += (levelAt(f, 1.0, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
-                a2 += (levelAt(f, 1.3, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
-            }
-            a1 *= 2.0 / double(p1 - p0), a2 *= 2.0 / double(p1 - p0);
-            const std::complex<double> i(0, 1);
-            const auto e11 = std::exp(i * kw * 1.0), e12 = std::exp(-i * kw * 1.0), e21 = std::exp(i * kw * 1.3),
-                       e22 = std::exp(-i * kw * 1.3);
-            const auto det = e11 * e22 - e12 * e21;
-            return std::pair{(a1 * e22 - a2 * e12) / det, (e11 * a2 - e21 * a1) / det};
-        };
+        auto separate = [&](uint32_t p0, uint32_t p1) { return twoGaugeSeparation(dir, p0, p1, 1.0, 1.3, T, kw, depth, c, dp); };
         // 2-3 s: the paddle's wave alone (the wall's reflection reaches the gauges at about 3.5 s); 7-9 s: after it
         // has come back to the paddle and out again.
         return std::pair{separate(40, 60), separate(140, 180)};
@@ -397,21 +404,8 @@ TEST(Motion, DampingZoneAbsorbsWhatTheWallWouldSendBack) {
         o.outDir = dir + "/out";
         RunSummary s = Simulation(o).run();
         EXPECT_FALSE(s.unstable) << s.stopReason;
-        const double w = 2 * M_PI / T;
-        std::complex<double> a1{0, 0}, a2{0, 0};
-        const uint32_t p0 = 90, p1 = 130;  // 4.5-6.5 s
-        for (uint32_t p = p0; p < p1; ++p) {
-            const std::string f = dir + "/out/data/" + partFileName(p);
-            const auto e = std::exp(std::complex<double>(0, w * PartDataFile::open(f).state().timeStep));
-            a1 += (levelAt(f, xa, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
-            a2 += (levelAt(f, xb, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
-        }
-        a1 *= 2.0 / double(p1 - p0), a2 *= 2.0 / double(p1 - p0);
-        const std::complex<double> i(0, 1);
-        const auto e11 = std::exp(i * kw * xa), e12 = std::exp(-i * kw * xa), e21 = std::exp(i * kw * xb),
-                   e22 = std::exp(-i * kw * xb);
-        const auto det = e11 * e22 - e12 * e21;
-        return std::pair{std::abs((a1 * e22 - a2 * e12) / det), std::abs((e11 * a2 - e21 * a1) / det)};
+        const auto [inc, ref] = twoGaugeSeparation(dir, 90, 130, xa, xb, T, kw, depth, c, dp);  // 4.5-6.5 s
+        return std::pair{std::abs(inc), std::abs(ref)};
     };
     const auto [incD, refD] = flume("Damped", true);
     const auto [incW, refW] = flume("Wall", false);
@@ -460,20 +454,7 @@ TEST(Motion, FlapMakesTheWaveLinearTheoryAsksFor) {
         o.outDir = dir + "/out";
         RunSummary s = Simulation(o).run();
         EXPECT_FALSE(s.unstable) << s.stopReason;
-        const double w = 2 * M_PI / T;
-        std::complex<double> a1{0, 0}, a2{0, 0};
-        const uint32_t p0 = 40, p1 = 60;  // 2-3 s
-        for (uint32_t p = p0; p < p1; ++p) {
-            const std::string f = dir + "/out/data/" + partFileName(p);
-            const auto e = std::exp(std::complex<double>(0, w * PartDataFile::open(f).state().timeStep));
-            a1 += (levelAt(f, xa, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
-            a2 += (levelAt(f, xb, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - depth) * e;
-        }
-        a1 *= 2.0 / double(p1 - p0), a2 *= 2.0 / double(p1 - p0);
-        const std::complex<double> i(0, 1);
-        const auto e11 = std::exp(i * kw * xa), e12 = std::exp(-i * kw * xa), e21 = std::exp(i * kw * xb),
-                   e22 = std::exp(-i * kw * xb);
-        const auto det = e11 * e22 - e12 * e21;
+        const auto [inc, ref] = twoGaugeSeparation(dir, 40, 60, xa, xb, T, kw, depth, c, dp);  // 2-3 s
         // The paddle's top particle at Part 45 (a crest of its motion) against its rest position: its angle about
         // the hinge (0.06, 0).
         double turned = 0, time = 0;
@@ -487,7 +468,7 @@ TEST(Motion, FlapMakesTheWaveLinearTheoryAsksFor) {
                 if (p.x > 0.059 && p.x < 0.061 && p.z > rest.at(top).z) top = id;
             turned = std::atan2(now.at(top).x - 0.06, now.at(top).z) - std::atan2(rest.at(top).x - 0.06, rest.at(top).z);
         }
-        return std::tuple{std::abs((a1 * e22 - a2 * e12) / det), std::abs((e11 * a2 - e21 * a1) / det), turned, time};
+        return std::tuple{std::abs(inc), std::abs(ref), turned, time};
     };
     const auto [incF, refF, turned, time] = flume("Flap", true);
     const auto [incP, refP, unused1, unused2] = flume("Piston", false);
