@@ -12,7 +12,9 @@
 # order without its motion file (sphcore's flap makes first-order waves only) for 15 s, with gauges every 1 m
 # over x = 1-8 m; stage "damp" runs main_10 without AWAS for TDAMP seconds with and without a damping zone
 # (x = 6.5-8.5 m, redumax 10, to the wall at 9 m) under COAST_GPU_PHASES=1: the zone's cost per step and the
-# reflection it takes away.
+# reflection it takes away; stage "irr" runs main_09_CasePistonDamping_IRREG (JONSWAP Hs 0.15 m, Tp 2 s, 1024
+# waves, its damping zone at x = 11-15.5 m) taken at first order with the random split and without its motion and
+# series files, for its TimeMax of 30 s, with gauges every 1 m over x = 1-10 m.
 # STAGES picks the parts (default "tests m10 awas m06"); TESTS the GPU tests' filter.
 #   [TLONG=30] [TDAMP=10] [STAGES="..."] [TESTS=filter] bench/gpu_waves.sh PACK.tar.xz CASEDIR OUTDIR
 set -uo pipefail
@@ -71,6 +73,17 @@ if on flap; then
   "$bin/measuretool" -dirdata "$work/flap_run/data" "-pointsdef:ptls[x=1:1:8,y=0:0:1,z=0.4:0.005:121]" -vars:-all \
     -elevation -savecsv "$res/flap" -quiet
   keep flap_run
+fi
+if on irr; then
+  m09=main_09_CasePistonDamping_IRREG
+  sed -e 's/<waveorder value="2"/<waveorder value="1"/' -e 's/value="stretched"/value="random"/' \
+    -e 's/<savemotion /<_savemotion /' -e 's/<saveserie /<_saveserie /' "$cases/$m09.xml" > "$work/irr.xml" &&
+    xz -dc "$cases/$m09.bi4.xz" > "$work/irr.bi4" || exit 1
+  "$bin/sphcore" -gpu "$work/irr" "$work/irr_run" -tout:0.05 -svres > "$res/irr.log" 2>&1
+  tail -3 "$res/irr.log"
+  "$bin/measuretool" -dirdata "$work/irr_run/data" "-pointsdef:ptls[x=1:1:10,y=0:0:1,z=0.3:0.005:141]" -vars:-all \
+    -elevation -savecsv "$res/irr" -quiet
+  keep irr_run
 fi
 if on damp; then
   zone='<damping><dampingzone><limitmin x="6.5" y="0" z="0"/><limitmax x="8.5" y="0" z="0"/><overlimit value="1"/><redumax value="10"/></dampingzone></damping>'

@@ -37,6 +37,19 @@ inline double linearWaveNumber(double w, double d, double g) {
     return k;
 }
 
+// The paddles' ramp r(τ) = 1 - (1-τ)³ (1+3τ), τ = tl/len, and its time derivative; 1 and 0 from len on (or
+// without a ramp, len <= 0).
+inline double smoothRamp(double tl, double len) {
+    if (len <= 0 || tl >= len) return 1;
+    const double tau = tl / len, u = 1 - tau;
+    return 1 - u * u * u * (1 + 3 * tau);
+}
+inline double smoothRampRate(double tl, double len) {
+    if (len <= 0 || tl >= len) return 0;
+    const double tau = tl / len, u = 1 - tau;
+    return 12 * tau * u * u / len;  // d/dτ [1 - u³(1+3τ)] = 12 τ u²
+}
+
 class PistonRegular {
 public:
     explicit PistonRegular(const RegularWaveSpec& s) : s_(s) {
@@ -60,18 +73,8 @@ public:
     double end(double tmax) const { return s_.duration > 0 ? s_.start + s_.duration : tmax; }
 
     // Ramp factor and its time derivative at local time tl >= 0.
-    double ramp(double tl) const {
-        const double len = s_.rampPeriods * s_.period;
-        if (len <= 0 || tl >= len) return 1;
-        const double tau = tl / len, u = 1 - tau;
-        return 1 - u * u * u * (1 + 3 * tau);
-    }
-    double rampRate(double tl) const {
-        const double len = s_.rampPeriods * s_.period;
-        if (len <= 0 || tl >= len) return 0;
-        const double tau = tl / len, u = 1 - tau;
-        return 12 * tau * u * u / len;  // d/dτ [1 - u³(1+3τ)] = 12 τ u²
-    }
+    double ramp(double tl) const { return smoothRamp(tl, s_.rampPeriods * s_.period); }
+    double rampRate(double tl) const { return smoothRampRate(tl, s_.rampPeriods * s_.period); }
 
     // Paddle displacement along its direction from the rest position (0 before start, held after the end).
     double displacement(double t) const {

@@ -12,6 +12,7 @@
 #include "box_case.h"
 #include "coast/particle_files.h"
 #include "physics/kernel_wendland.h"
+#include "physics/piston_irregular.h"
 #include "physics/piston_regular.h"
 #include "physics/piston_solitary.h"
 #include "physics/surface_column.h"
@@ -337,7 +338,7 @@ TEST(Motion, AwasAbsorbsWhatTheWallSendsBack) {
         c.parameter("TimeOut", "0.05");
         c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
         c.executionXml(std::string(R"(<special><wavepaddles><piston><mkbound value="1"/><waveorder value="2"/>
-            <depth value="0.2"/><waveheight value="0.04"/><waveperiod value="1"/><ramp value="1"/>)") +
+            <depth value="0.2"/><waveheight value="0.04"/><waveperiod value="1.5"/><ramp value="1"/>)") +
                        (awas ? R"(<awas_zsurf><startawas value="1"/><swl value="0.2"/><gaugex valueh="4"/>
                 <gaugezmin value="0.1"/><gaugezmax value="0.3"/><gaugedp value="0.25"/></awas_zsurf>)"
                              : "") +
@@ -392,7 +393,7 @@ TEST(Motion, DampingZoneAbsorbsWhatTheWallWouldSendBack) {
         c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
         // The zone: from x = 1.6 m (f = 0) to 2.8 m (one wavelength, 1.22 m), then full reduction to the wall.
         c.executionXml(std::string(R"(<special><wavepaddles><piston><mkbound value="1"/><waveorder value="2"/>
-            <depth value="0.2"/><waveheight value="0.04"/><waveperiod value="1"/><ramp value="1"/></piston>
+            <depth value="0.2"/><waveheight value="0.04"/><waveperiod value="1.5"/><ramp value="1"/></piston>
             </wavepaddles>)") +
                        (damping ? R"(<damping><dampingzone><limitmin x="1.6" y="0" z="0"/><limitmax x="2.8" y="0" z="0"/>
                 <overlimit value="0.3"/><redumax value="10"/></dampingzone></damping>)"
@@ -442,7 +443,7 @@ TEST(Motion, FlapMakesTheWaveLinearTheoryAsksFor) {
         c.parameter("TimeOut", "0.05");
         c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
         const std::string common = R"(<mkbound value="1"/><waveorder value="1"/><depth value="0.2"/>
-            <waveheight value="0.04"/><waveperiod value="1"/><ramp value="1"/>)";
+            <waveheight value="0.04"/><waveperiod value="1.5"/><ramp value="1"/>)";
         c.executionXml("<special><wavepaddles>" +
                        (flap ? "<flap>" + common + R"(<variabledraft value="0"/><flapaxis0 x="0.06" y="-1" z="0"/>
                                 <flapaxis1 x="0.06" y="1" z="0"/></flap>)"
@@ -485,4 +486,60 @@ TEST(Motion, FlapMakesTheWaveLinearTheoryAsksFor) {
     EXPECT_NEAR(incF, 0.5 * H, 0.1 * 0.5 * H);
     EXPECT_NEAR(incP, 0.5 * H, 0.25 * 0.5 * H);
     EXPECT_GT(incF, incP);
+}
+
+// Irregular waves from a piston (JONSWAP Hs 0.04 m, Tp 1.5 s, 0.2 m of water, 200 components, a 1.5 s ramp; dp 0.02):
+// the water level 0.91 m in front of the paddle against linear theory's elevation of the paddle's own components
+// there, over 1.5-3.5 s (before the end wall's reflection comes back). The series is irregular (no period), so
+// matching it in time shows every component made with its own amplitude and phase.
+TEST(Motion, IrregularPistonFollowsLinearTheory) {
+    const double dp = 0.02, depth = 0.2, x = 1.0, front = 0.09;
+    test::BoxCase c(dp, true);
+    c.tankWalls({0, 0, 0}, {3.0, 0, 0.4}, 2);
+    c.movingBlock({0.04, 0, dp}, {0.08, 0, 0.36});
+    c.fluidBlock({0.1, 0, dp}, {3.0 - dp, 0, depth});
+    for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.01"},
+                        {"ViscoBoundFactor", "0"}, {"DensityDT", "2"}, {"DensityDTvalue", "0.1"}})
+        c.parameter(k, v);
+    c.parameter("TimeMax", "3.5");
+    c.parameter("TimeOut", "0.05");
+    c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
+    c.executionXml(R"(<special><wavepaddles><piston_spectrum><mkbound value="1"/><depth value="0.2"/>
+        <spectrum value="jonswap"/><discretization value="random"/><waveheight value="0.04"/><waveperiod value="1.5"/>
+        <peakcoef value="3.3"/><waves value="200"/><randomseed value="7"/><ramptime value="1.5"/>
+        </piston_spectrum></wavepaddles></special>)");
+    const std::string dir = test::scratchDir("irregular").string();
+    RunOptions o;
+    o.casePath = c.write(dir, "Irregular");
+    o.outDir = dir + "/out";
+    o.quiet = true;
+    RunSummary s = Simulation(o).run();
+    ASSERT_FALSE(s.unstable) << s.stopReason;
+    IrregularWaveSpec w;
+    w.spectrum = {SpectrumKind::Jonswap, 0.04, 1.5, 3.3};
+    w.split = SpectrumSplit::Random;
+    w.waves = 200, w.seed = 7, w.depth = depth, w.rampTime = 1.5;
+    const PistonIrregular theory(w);
+    const std::string p0 = dir + "/out/data/" + partFileName(0);
+    const double still = levelAt(p0, x, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount()));
+    double sm = 0, st = 0, smm = 0, stt = 0, smt = 0, se = 0;
+    int n = 0;
+    for (uint32_t p = 30; p <= 70; ++p) {
+        const std::string f = dir + "/out/data/" + partFileName(p);
+        const double t = PartDataFile::open(f).state().timeStep;
+        const double m = levelAt(f, x, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount())) - still;
+        const double th = theory.elevation(x - front, t);
+        sm += m, st += th, smm += m * m, stt += th * th, smt += m * th, se += (m - th) * (m - th), ++n;
+    }
+    const double cov = smt / n - sm / n * st / n, vm = smm / n - sm / n * sm / n, vt = stt / n - st / n * st / n;
+    const double corr = cov / std::sqrt(vm * vt), rms = std::sqrt(se / n), sdT = std::sqrt(vt);
+    std::printf("irregular waves at x = %.2f m, 1.5-3.5 s: correlation with linear theory %.3f, rms difference %.4f m "
+                "(theory's standard deviation %.4f m, measured %.4f m)\n",
+                x, corr, rms, sdT, std::sqrt(vm));
+    // Measured (2-core CPU): correlation 0.965, rms difference 0.0019 m of a 0.0067 m standard deviation, the
+    // measured one 15 % low (the shortest components, 0.54 m long, are 27 spacings: SPH damps them most). With Tp 1 s
+    // the band reaches 2.5 Hz (0.25 m, 12 spacings) and the correlation falls to 0.79.
+    EXPECT_GT(corr, 0.93);
+    EXPECT_LT(rms, 0.4 * sdT);
+    EXPECT_NEAR(std::sqrt(vm) / sdT, 1.0, 0.25);
 }

@@ -10,6 +10,8 @@
 #include "coast/error.h"
 #include "coast/particle_files.h"
 #include "physics/flap_regular.h"
+#include "physics/piston_irregular.h"
+#include "physics/wave_spectrum.h"
 #include "physics/piston_regular.h"
 #include "solver/boundary_motion.h"
 #include "test_support.h"
@@ -189,9 +191,9 @@ TEST(PistonRegular, RefusesWhatItDoesNotModel) {
         }
         return std::string("accepted");
     };
-    EXPECT_NE(message("piston>", "piston_spectrum>").find("wave paddle <piston_spectrum> is not supported yet"),
+    EXPECT_NE(message("piston>", "flap_spectrum>").find("wave paddle <flap_spectrum> is not supported yet"),
               std::string::npos)
-        << message("piston>", "piston_spectrum>");
+        << message("piston>", "flap_spectrum>");
     EXPECT_NE(message("<waveorder value=\"2\"", "<waveorder value=\"3\"").find("waveorder must be 1 or 2"),
               std::string::npos);
     EXPECT_NE(message("<pistondir", "<wavedir value=\"1\" /><pistondir").find("unknown element in <piston>"),
@@ -299,4 +301,138 @@ TEST(FlapRegular, ReadsMain08AndRefusesWhatItDoesNotModel) {
     EXPECT_NE(e.find("the hinge must lie below the still water level"), std::string::npos) << e;
     e = message(edit(ok, "<phase value=\"0\"", "<pistondir x=\"1\" /><phase value=\"0\""));
     EXPECT_NE(e.find("unknown element in <flap>"), std::string::npos) << e;
+}
+
+// The spectra against their definitions: Pierson-Moskowitz's area is Hs²/16 exactly, JONSWAP's (with
+// 1 - 0.287 ln γ) within 2 % of it, JONSWAP's peak at fp is A(γ) γ times Pierson-Moskowitz's, and the band ends
+// where the density falls to 1 % of the peak.
+TEST(WaveSpectrum, AreasPeaksAndBand) {
+    for (SpectrumKind kind : {SpectrumKind::PiersonMoskowitz, SpectrumKind::Jonswap}) {
+        SpectrumSpec s{kind, 0.15, 2.0, 3.3};
+        double area = 0;
+        const double fp = 0.5, df = 1e-5;
+        for (double f = df / 2; f < 20 * fp; f += df) area += spectrumDensity(s, f) * df;
+        const double expected = 0.15 * 0.15 / 16;
+        // Pierson-Moskowitz's tail beyond 20 fp holds 5/(4·20⁴) = 7.8e-6 of its area.
+        if (kind == SpectrumKind::PiersonMoskowitz) EXPECT_NEAR(area / expected, 1.0 - 7.8125e-6, 1e-7);
+        else EXPECT_NEAR(area / expected, 1.0, 0.02);
+        double fmin, fmax;
+        spectrumBand(s, 0.01, fmin, fmax);
+        EXPECT_NEAR(spectrumDensity(s, fmin) / spectrumDensity(s, fp), 0.01, 1e-9);
+        EXPECT_NEAR(spectrumDensity(s, fmax) / spectrumDensity(s, fp), 0.01, 1e-9);
+        EXPECT_LT(fmin, fp);
+        EXPECT_GT(fmax, fp);
+    }
+    const SpectrumSpec j{SpectrumKind::Jonswap, 0.15, 2.0, 3.3};
+    EXPECT_NEAR(spectrumDensity(j, 0.5) / piersonMoskowitz(0.5, 0.15, 0.5), (1 - 0.287 * std::log(3.3)) * 3.3, 1e-12);
+}
+
+// main_09's sea state (JONSWAP Hs 0.15 m, Tp 2 s, γ 3.3, 0.66 m of water) in 1024 parts: the set's Hm0 is Hs, each
+// part's frequency where its split puts it, each stroke Biesel's, the series the same for a seed and another for
+// another seed, and the paddle's velocity the derivative of its displacement.
+TEST(PistonIrregular, ComponentsFollowTheSpectrumAndTheTransferFunction) {
+    IrregularWaveSpec w;
+    w.spectrum = {SpectrumKind::Jonswap, 0.15, 2.0, 3.3};
+    w.waves = 1024;
+    w.seed = 1234;
+    w.depth = 0.66;
+    w.split = SpectrumSplit::Regular;
+    const PistonIrregular reg(w);
+    ASSERT_EQ(reg.components().size(), 1024u);
+    EXPECT_NEAR(reg.hm0(), 0.15, 1e-12);
+    const double df = (reg.bandMax() - reg.bandMin()) / 1024;
+    for (size_t i = 0; i < 1024; i += 97) {
+        const auto& c = reg.components()[i];
+        EXPECT_NEAR(c.f, reg.bandMin() + (double(i) + 0.5) * df, 1e-12);
+        EXPECT_NEAR(c.stroke * pistonHeightToStroke(c.k * 0.66), c.a, 1e-12);
+        EXPECT_NEAR(std::pow(2 * M_PI * c.f, 2), 9.81 * c.k * std::tanh(c.k * 0.66), 1e-9);
+        EXPECT_GE(c.phase, 0);
+        EXPECT_LT(c.phase, 2 * M_PI);
+    }
+    w.split = SpectrumSplit::Random;
+    const PistonIrregular a(w), b(w);
+    w.seed = 4321;
+    const PistonIrregular other(w);
+    for (size_t i = 0; i < 1024; ++i) {
+        const double lo = a.bandMin() + double(i) * df;
+        EXPECT_GE(a.components()[i].f, lo - 1e-12);
+        EXPECT_LE(a.components()[i].f, lo + df + 1e-12);
+    }
+    EXPECT_NEAR(a.hm0(), 0.15, 1e-12);
+    EXPECT_EQ(a.displacement(12.3), b.displacement(12.3));
+    EXPECT_NE(a.displacement(12.3), other.displacement(12.3));
+    const double e = 1e-6;
+    for (double t : {3.1, 47.9})
+        EXPECT_NEAR(a.velocity(t), (a.displacement(t + e) - a.displacement(t - e)) / (2 * e), 1e-6);
+    // Over a long record the elevation's variance is the set's m0 = (Hs/4)² (to the record's sampling).
+    double sum = 0, sum2 = 0;
+    int n = 0;
+    for (double t = 0.05; t < 4000; t += 0.1) {
+        const double eta = a.elevation(0, t);
+        sum += eta, sum2 += eta * eta, ++n;
+    }
+    const double var = sum2 / n - (sum / n) * (sum / n);
+    EXPECT_NEAR(4 * std::sqrt(var), 0.15, 0.15 * 0.03);
+    // Before the start the paddle is at rest; a ramp starts it from rest.
+    w.start = 1, w.rampTime = 4;
+    const PistonIrregular ramped(w);
+    EXPECT_EQ(ramped.displacement(0.5), 0);
+    EXPECT_NEAR(ramped.displacement(1.001), 0, 1e-7);
+    // autofit's quiet moment: the unramped paddle is nearer rest there than on average.
+    const double tau = ramped.quietStart(560);
+    EXPECT_GE(tau, 560);
+    EXPECT_LE(tau, 570);
+}
+
+// DualSPHysics's main_09 piston (JONSWAP, second order, stretched, with its motion and series files) as the real
+// GenCase wrote it: each of what sphcore does not generate is refused with its line, and it loads once first order,
+// a regular or random split and no files are asked for.
+TEST(PistonIrregular, ReadsMain09AndRefusesWhatItDoesNotModel) {
+    COAST_REQUIRE_REFERENCE();
+    const std::string name = "main_09_CasePistonDamping_IRREG";
+    std::string text;
+    {
+        std::ifstream f(test::referenceDir() / "gencase_examples" / name / (name + ".xml"));
+        std::stringstream ss;
+        ss << f.rdbuf();
+        text = ss.str();
+    }
+    auto edit = [](std::string t, const std::string& from, const std::string& to) {
+        const auto at = t.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) t.replace(at, from.size(), to);
+        return t;
+    };
+    auto message = [&](const std::string& t) {
+        auto p = test::scratchDir("irregular_read") / "case.xml";
+        std::ofstream(p) << t;
+        try {
+            CaseXml xml = CaseXml::load(p.string());
+            std::vector<std::string> warnings;
+            BoundaryMotion m(xml, warnings);
+            return m.describe().empty() ? std::string("no motion") : m.describe().front();
+        } catch (const FormatError& e) {
+            return std::string(e.what());
+        }
+    };
+    std::string e = message(text);
+    EXPECT_NE(e.find(":91: <savemotion>: the irregular paddle's files are not written by sphcore yet"), std::string::npos) << e;
+    std::string t = edit(edit(text, "<savemotion", "<_savemotion"), "<saveserie ", "<_saveserie ");
+    e = message(t);
+    EXPECT_NE(e.find(":77: <waveorder>: second-order irregular waves"), std::string::npos) << e;
+    t = edit(t, "<waveorder value=\"2\"", "<waveorder value=\"1\"");
+    e = message(t);
+    EXPECT_NE(e.find(":83: <discretization>: discretization 'stretched'"), std::string::npos) << e;
+    e = message(edit(t, "value=\"stretched\"", "value=\"spiral\""));
+    EXPECT_NE(e.find("expected regular, random, stretched or cosstretched"), std::string::npos) << e;
+    t = edit(t, "value=\"stretched\"", "value=\"random\"");
+    e = message(t);
+    EXPECT_NE(e.find("piston_spectrum mkbound 10: irregular waves of order 1, JONSWAP Hs 0.15 m, Tp 2 s, gamma 3.300, "
+                     "depth 0.66 m, 1024 waves (random)"), std::string::npos) << e;
+    EXPECT_NE(e.find("seed 1234, series from 56"), std::string::npos) << e;  // autofit from 560 s
+    EXPECT_NE(e.find("(autofit)"), std::string::npos) << e;
+    e = message(edit(t, "value=\"jonswap\"", "value=\"bretschneider\""));
+    EXPECT_NE(e.find("expected jonswap or pierson-moskowitz"), std::string::npos) << e;
+    e = message(edit(t, "<randomseed value=\"1234\"", "<randomseed value=\"-3\""));
+    EXPECT_NE(e.find("randomseed must be a whole number"), std::string::npos) << e;
 }
