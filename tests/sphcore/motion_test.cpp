@@ -319,6 +319,27 @@ std::pair<std::complex<double>, std::complex<double>> twoGaugeSeparation(const s
 
 }  // namespace
 
+namespace {
+
+// The 3 m flume of the paddle tests: walls 0.4 m high, a paddle block at x = 0.04-0.08 m (mkbound 1, its motion
+// an mvnull), water `depth` deep from x = 0.1 m; Symplectic, Wendland, artificial viscosity 0.01 (none at the
+// walls), Fourtakas diffusion 0.1; Parts every 0.05 s to tmax.
+test::BoxCase paddleFlume(double dp, double depth, const std::string& tmax) {
+    test::BoxCase c(dp, true);
+    c.tankWalls({0, 0, 0}, {3.0, 0, 0.4}, 2);
+    c.movingBlock({0.04, 0, dp}, {0.08, 0, 0.36});
+    c.fluidBlock({0.1, 0, dp}, {3.0 - dp, 0, depth});
+    for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.01"},
+                        {"ViscoBoundFactor", "0"}, {"DensityDT", "2"}, {"DensityDTvalue", "0.1"}})
+        c.parameter(k, v);
+    c.parameter("TimeMax", tmax);
+    c.parameter("TimeOut", "0.05");
+    c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
+    return c;
+}
+
+}  // namespace
+
 // AWAS against theory: a 3 m flume closed by a wall, regular waves H 0.04 m, T 1 s on 0.2 m of water (dp 0.02). The wall
 // sends the waves back; a paddle without absorption sends them back again, so the incident wave grows, while an
 // absorbing paddle keeps making the wave it was asked for. The incident amplitude is separated from the
@@ -327,18 +348,9 @@ std::pair<std::complex<double>, std::complex<double>> twoGaugeSeparation(const s
 TEST(Motion, AwasAbsorbsWhatTheWallSendsBack) {
     const double dp = 0.02, depth = 0.2, H = 0.04, T = 1.0;
     auto flume = [&](const std::string& name, bool awas) {
-        test::BoxCase c(dp, true);
-        c.tankWalls({0, 0, 0}, {3.0, 0, 0.4}, 2);
-        c.movingBlock({0.04, 0, dp}, {0.08, 0, 0.36});
-        c.fluidBlock({0.1, 0, dp}, {3.0 - dp, 0, depth});
-        for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.01"},
-                            {"ViscoBoundFactor", "0"}, {"DensityDT", "2"}, {"DensityDTvalue", "0.1"}})
-            c.parameter(k, v);
-        c.parameter("TimeMax", "9");
-        c.parameter("TimeOut", "0.05");
-        c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
+        test::BoxCase c = paddleFlume(dp, depth, "9");
         c.executionXml(std::string(R"(<special><wavepaddles><piston><mkbound value="1"/><waveorder value="2"/>
-            <depth value="0.2"/><waveheight value="0.04"/><waveperiod value="1.5"/><ramp value="1"/>)") +
+            <depth value="0.2"/><waveheight value="0.04"/><waveperiod value="1"/><ramp value="1"/>)") +
                        (awas ? R"(<awas_zsurf><startawas value="1"/><swl value="0.2"/><gaugex valueh="4"/>
                 <gaugezmin value="0.1"/><gaugezmax value="0.3"/><gaugedp value="0.25"/></awas_zsurf>)"
                              : "") +
@@ -381,19 +393,10 @@ TEST(Motion, DampingZoneAbsorbsWhatTheWallWouldSendBack) {
     const double dp = 0.02, depth = 0.2, H = 0.04, T = 1.0, xa = 0.8, xb = 1.1;
     const double kw = PistonRegular(RegularWaveSpec{2, depth, H, T, 0, 0, 0, 1, 1, 9.81}).waveNumber();
     auto flume = [&](const std::string& name, bool damping) {
-        test::BoxCase c(dp, true);
-        c.tankWalls({0, 0, 0}, {3.0, 0, 0.4}, 2);
-        c.movingBlock({0.04, 0, dp}, {0.08, 0, 0.36});
-        c.fluidBlock({0.1, 0, dp}, {3.0 - dp, 0, depth});
-        for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.01"},
-                            {"ViscoBoundFactor", "0"}, {"DensityDT", "2"}, {"DensityDTvalue", "0.1"}})
-            c.parameter(k, v);
-        c.parameter("TimeMax", "6.5");
-        c.parameter("TimeOut", "0.05");
-        c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
+        test::BoxCase c = paddleFlume(dp, depth, "6.5");
         // The zone: from x = 1.6 m (f = 0) to 2.8 m (one wavelength, 1.22 m), then full reduction to the wall.
         c.executionXml(std::string(R"(<special><wavepaddles><piston><mkbound value="1"/><waveorder value="2"/>
-            <depth value="0.2"/><waveheight value="0.04"/><waveperiod value="1.5"/><ramp value="1"/></piston>
+            <depth value="0.2"/><waveheight value="0.04"/><waveperiod value="1"/><ramp value="1"/></piston>
             </wavepaddles>)") +
                        (damping ? R"(<damping><dampingzone><limitmin x="1.6" y="0" z="0"/><limitmax x="2.8" y="0" z="0"/>
                 <overlimit value="0.3"/><redumax value="10"/></dampingzone></damping>)"
@@ -431,19 +434,10 @@ TEST(Motion, FlapMakesTheWaveLinearTheoryAsksFor) {
     const RegularWaveSpec spec{1, depth, H, T, 0, 0, 0, 1, 1, 9.81};
     const double kw = PistonRegular(spec).waveNumber();
     auto flume = [&](const std::string& name, bool flap) {
-        test::BoxCase c(dp, true);
-        c.tankWalls({0, 0, 0}, {3.0, 0, 0.4}, 2);
-        c.movingBlock({0.04, 0, dp}, {0.08, 0, 0.36});
-        c.fluidBlock({0.1, 0, dp}, {3.0 - dp, 0, depth});
-        for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.01"},
-                            {"ViscoBoundFactor", "0"}, {"DensityDT", "2"}, {"DensityDTvalue", "0.1"},
-                            {"SavePosDouble", "1"}})
-            c.parameter(k, v);
-        c.parameter("TimeMax", "3");
-        c.parameter("TimeOut", "0.05");
-        c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
+        test::BoxCase c = paddleFlume(dp, depth, "3");
+        c.parameter("SavePosDouble", "1");
         const std::string common = R"(<mkbound value="1"/><waveorder value="1"/><depth value="0.2"/>
-            <waveheight value="0.04"/><waveperiod value="1.5"/><ramp value="1"/>)";
+            <waveheight value="0.04"/><waveperiod value="1"/><ramp value="1"/>)";
         c.executionXml("<special><wavepaddles>" +
                        (flap ? "<flap>" + common + R"(<variabledraft value="0"/><flapaxis0 x="0.06" y="-1" z="0"/>
                                 <flapaxis1 x="0.06" y="1" z="0"/></flap>)"
@@ -494,16 +488,7 @@ TEST(Motion, FlapMakesTheWaveLinearTheoryAsksFor) {
 // matching it in time shows every component made with its own amplitude and phase.
 TEST(Motion, IrregularPistonFollowsLinearTheory) {
     const double dp = 0.02, depth = 0.2, x = 1.0, front = 0.09;
-    test::BoxCase c(dp, true);
-    c.tankWalls({0, 0, 0}, {3.0, 0, 0.4}, 2);
-    c.movingBlock({0.04, 0, dp}, {0.08, 0, 0.36});
-    c.fluidBlock({0.1, 0, dp}, {3.0 - dp, 0, depth});
-    for (auto [k, v] : {std::pair{"StepAlgorithm", "2"}, {"Kernel", "2"}, {"ViscoTreatment", "1"}, {"Visco", "0.01"},
-                        {"ViscoBoundFactor", "0"}, {"DensityDT", "2"}, {"DensityDTvalue", "0.1"}})
-        c.parameter(k, v);
-    c.parameter("TimeMax", "3.5");
-    c.parameter("TimeOut", "0.05");
-    c.executionXml(R"(<motion><objreal ref="0"><begin mov="1" start="0"/><mvnull id="1"/></objreal></motion>)");
+    test::BoxCase c = paddleFlume(dp, depth, "3.5");
     c.executionXml(R"(<special><wavepaddles><piston_spectrum><mkbound value="1"/><depth value="0.2"/>
         <spectrum value="jonswap"/><discretization value="random"/><waveheight value="0.04"/><waveperiod value="1.5"/>
         <peakcoef value="3.3"/><waves value="200"/><randomseed value="7"/><ramptime value="1.5"/>

@@ -209,6 +209,40 @@ TEST(PistonRegular, RefusesWhatItDoesNotModel) {
     EXPECT_DOUBLE_EQ(m.awasStart(), 2.5);
 }
 
+namespace {
+
+// The real GenCase's Case.xml of an example of the corpus, as text.
+std::string referenceCaseXml(const std::string& name) {
+    std::ifstream f(test::referenceDir() / "gencase_examples" / name / (name + ".xml"));
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+// t with its first `from` replaced by `to` (which must be there).
+std::string replacedOnce(std::string t, const std::string& from, const std::string& to) {
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+    return t;
+}
+
+// What BoundaryMotion makes of a Case.xml's text: its first motion's description, or the error it stops with.
+std::string motionMessage(const std::string& text, const std::string& scratch) {
+    auto p = test::scratchDir(scratch) / "case.xml";
+    std::ofstream(p) << text;
+    try {
+        CaseXml xml = CaseXml::load(p.string());
+        std::vector<std::string> warnings;
+        BoundaryMotion m(xml, warnings);
+        return m.describe().empty() ? std::string("no motion") : m.describe().front();
+    } catch (const FormatError& e) {
+        return std::string(e.what());
+    }
+}
+
+}  // namespace
+
 // The flap's transfer function against the integral it comes from (Simpson's rule over the depth), for a hinge
 // on the bed, below it and above it, and its limits: a flap in shallow water makes H/S = kd/2, half a piston's kd;
 // a hinge far below the bed is a piston.
@@ -260,32 +294,9 @@ TEST(FlapRegular, StrokeAndAngle) {
 // (second order, the motion file), read once first order and no motion file are asked for.
 TEST(FlapRegular, ReadsMain08AndRefusesWhatItDoesNotModel) {
     COAST_REQUIRE_REFERENCE();
-    const std::string name = "main_08_CaseFlapBeach_REG";
-    std::string text;
-    {
-        std::ifstream f(test::referenceDir() / "gencase_examples" / name / (name + ".xml"));
-        std::stringstream ss;
-        ss << f.rdbuf();
-        text = ss.str();
-    }
-    auto edit = [](std::string t, const std::string& from, const std::string& to) {
-        const auto at = t.find(from);
-        EXPECT_NE(at, std::string::npos) << from;
-        if (at != std::string::npos) t.replace(at, from.size(), to);
-        return t;
-    };
-    auto message = [&](const std::string& t) {
-        auto p = test::scratchDir("flap_read") / "case.xml";
-        std::ofstream(p) << t;
-        try {
-            CaseXml xml = CaseXml::load(p.string());
-            std::vector<std::string> warnings;
-            BoundaryMotion m(xml, warnings);
-            return m.describe().empty() ? std::string("no motion") : m.describe().front();
-        } catch (const FormatError& e) {
-            return std::string(e.what());
-        }
-    };
+    const std::string text = referenceCaseXml("main_08_CaseFlapBeach_REG");
+    auto edit = replacedOnce;
+    auto message = [](const std::string& t) { return motionMessage(t, "flap_read"); };
     std::string e = message(text);
     EXPECT_NE(e.find(":82: <savemotion>: a flap's motion file is not written by sphcore yet"), std::string::npos) << e;
     const std::string noFile = edit(text, "<savemotion", "<_savemotion");
@@ -389,32 +400,9 @@ TEST(PistonIrregular, ComponentsFollowTheSpectrumAndTheTransferFunction) {
 // a regular or random split and no files are asked for.
 TEST(PistonIrregular, ReadsMain09AndRefusesWhatItDoesNotModel) {
     COAST_REQUIRE_REFERENCE();
-    const std::string name = "main_09_CasePistonDamping_IRREG";
-    std::string text;
-    {
-        std::ifstream f(test::referenceDir() / "gencase_examples" / name / (name + ".xml"));
-        std::stringstream ss;
-        ss << f.rdbuf();
-        text = ss.str();
-    }
-    auto edit = [](std::string t, const std::string& from, const std::string& to) {
-        const auto at = t.find(from);
-        EXPECT_NE(at, std::string::npos) << from;
-        if (at != std::string::npos) t.replace(at, from.size(), to);
-        return t;
-    };
-    auto message = [&](const std::string& t) {
-        auto p = test::scratchDir("irregular_read") / "case.xml";
-        std::ofstream(p) << t;
-        try {
-            CaseXml xml = CaseXml::load(p.string());
-            std::vector<std::string> warnings;
-            BoundaryMotion m(xml, warnings);
-            return m.describe().empty() ? std::string("no motion") : m.describe().front();
-        } catch (const FormatError& e) {
-            return std::string(e.what());
-        }
-    };
+    const std::string text = referenceCaseXml("main_09_CasePistonDamping_IRREG");
+    auto edit = replacedOnce;
+    auto message = [](const std::string& t) { return motionMessage(t, "irregular_read"); };
     std::string e = message(text);
     EXPECT_NE(e.find(":91: <savemotion>: the irregular paddle's files are not written by sphcore yet"), std::string::npos) << e;
     std::string t = edit(edit(text, "<savemotion", "<_savemotion"), "<saveserie ", "<_saveserie ");
