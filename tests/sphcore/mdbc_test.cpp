@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "coast/error.h"
+#include "coast/particle_files.h"
 #include "solver/case_loader.h"
 #include "test_support.h"
 
@@ -225,11 +226,51 @@ TEST(MdbcInitialize, PlaneNormalsOfThePiston) {
 TEST(MdbcInitialize, OtherDefinitionsAreRefusedWithTheirLine) {
     COAST_REQUIRE_REFERENCE();
     try {
-        loadWaveTank("boundnormal_plane", "boundnormal_cylinder");
+        loadWaveTank("boundnormal_plane", "boundnormal_sphere");
         FAIL() << "accepted";
     } catch (const FormatError& e) {
         const std::string m = e.what();
-        EXPECT_NE(m.find("<boundnormal_cylinder>"), std::string::npos) << m;
+        EXPECT_NE(m.find("<boundnormal_sphere>"), std::string::npos) << m;
         EXPECT_NE(m.find("not supported by sphcore yet"), std::string::npos) << m;
     }
+}
+
+// DualSPHysics's mdbc_07 (waves past a cylinder; 354,536 particles, dp 0.02): its <initialize><boundnormal_cylinder>
+// gives the cylinder (mkbound 5, ids 147122-149907, radius 0.1 m about the vertical line x = 2.21, y = 0; its
+// particles inside) the radial vector from each particle to the surface. GenCase's own normals for those particles
+// (from the case's geometry file, in Case.bi4) are not radial (their x components are never positive), which is
+// why the example sets them in the solver; every other particle keeps GenCase's.
+TEST(MdbcInitialize, CylinderNormalsPointRadiallyToTheSurface) {
+    COAST_REQUIRE_REFERENCE();
+    const std::string name = "mdbc_07_CaseWavesFrCylinder";
+    const auto src = test::referenceDir() / "gencase_examples" / name;
+    const std::string dir = test::scratchDir("mdbc_cylinder").string();
+    std::filesystem::copy_file(src / (name + ".xml"), dir + "/Case.xml");
+    ASSERT_EQ(std::system(("xz -dc '" + (src / (name + ".bi4.xz")).string() + "' > '" + dir + "/Case.bi4'").c_str()), 0);
+    const LoadedCase lc = loadCase(dir + "/Case");
+    PartDataFile f = PartDataFile::open(dir + "/Case.bi4");
+    std::vector<float> genCase;
+    ASSERT_TRUE(f.readBoundNor(genCase));
+    const ParticleState& s = lc.state;
+    int n = 0, kept = 0;
+    for (size_t i = 0; i < s.nBound; ++i) {
+        const uint32_t id = s.idp[i];
+        const Vec3f ours = s.normalById[id];
+        if (id >= 147122 && id < 149908) {
+            const double dx = s.pos[i].x - 2.21, dy = s.pos[i].y, r = std::hypot(dx, dy);
+            ASSERT_LT(r, 0.1) << id;  // inside, as the case says
+            ++n;
+            if (r < 1e-9) {  // on the axis: no direction, no normal
+                EXPECT_EQ(norm2(ours), 0.f) << id;
+                continue;
+            }
+            EXPECT_NEAR(ours.x, (0.1 - r) * dx / r, 1e-6) << id;
+            EXPECT_NEAR(ours.y, (0.1 - r) * dy / r, 1e-6) << id;
+            EXPECT_NEAR(ours.z, 0, 1e-9) << id;
+        } else if (id < 147122) {  // the tank (mkbound 0): GenCase's normals stay
+            kept += ours.x == genCase[3 * id] && ours.y == genCase[3 * id + 1] && ours.z == genCase[3 * id + 2];
+        }
+    }
+    EXPECT_EQ(n, 2786);
+    EXPECT_EQ(kept, 147122);
 }
