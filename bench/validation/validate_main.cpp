@@ -117,6 +117,10 @@ int main(int argc, char** argv) {
             if (wanted("still"))
                 for (double dp : stillDp)
                     jobs.push_back({"still water 2-D " + b + " dp " + dpName(dp), [=, &setup] { return stillWater2D(dp, stillTime, mdbc, setup); }});
+            // 3-D still water (the full run only): 0.3 m of water at 7.5 and 15 rows, 2 s.
+            if (wanted("still") && !quick)
+                for (double dp : dps({0.04, 0.02}))
+                    jobs.push_back({"still water 3-D " + b + " dp " + dpName(dp), [=, &setup] { return stillWater3D(dp, 2.0, mdbc, setup); }});
             if (wanted("dam") && !experiment.empty())
                 for (double dp : damDp)
                     jobs.push_back({"dam break 2-D " + b + " dp " + dpName(dp), [=, &setup, &experiment] { return damBreak2D(dp, mdbc, experiment, setup); }});

@@ -124,34 +124,42 @@ PartArrays readPart(const std::string& path) {
 
 }  // namespace
 
-ValidationRun stillWater2D(double dp, double tmax, bool mdbc, const RunSetup& setup) {
-    const double depth = 0.4, width = 0.6, g = 9.81;
-    test::BoxCase c = tank2D(dp, width, 0.6, mdbc);
-    c.fluidBlock({dp, 0, dp}, {width - dp, 0, depth});
+ValidationRun stillWater(double dp, double tmax, bool mdbc, bool threeD, const RunSetup& setup) {
+    // 2-D: 0.6 m wide, 0.4 m of water; 3-D: 0.4 m square, 0.3 m of water (a tenth of the particles of a 0.6 m one).
+    const double depth = threeD ? 0.3 : 0.4, width = threeD ? 0.4 : 0.6, g = 9.81, side = threeD ? 0.1 : 0.15;
+    test::BoxCase c(dp, !threeD);
+    c.tankWalls({0, 0, 0}, {width, threeD ? width : 0, 0.6}, mdbc ? 3 : 2);
+    if (mdbc) c.wallNormalsTo({dp / 2, threeD ? dp / 2 : 0, dp / 2}, {width - dp / 2, threeD ? width - dp / 2 : 0, 1e9}, 2 * c.h());
+    c.fluidBlock({dp, threeD ? dp : 0, dp}, {width - dp, threeD ? width - dp : 0, depth});
     parameters(c, number(tmax), number(tmax), mdbc);
-    const auto [dir, base] = writeFresh(c, setup, "still_water", mdbc, dp, "Tank");
-    ValidationRun r = runOf("still water 2-D", mdbc, dp, base, dir + "/out", setup);
+    const auto [dir, base] = writeFresh(c, setup, threeD ? "still_water_3d" : "still_water", mdbc, dp, "Tank");
+    ValidationRun r = runOf(threeD ? "still water 3-D" : "still water 2-D", mdbc, dp, base, dir + "/out", setup);
     r.description =
-        "A 2-D tank 0.6 m wide with 0.4 m of water at rest (rho0 1000, Tait gamma 7, coefsound 20; Verlet, cubic "
-        "spline, artificial viscosity 0.1, Fourtakas density diffusion 0.1), run for " + number(tmax) +
+        std::string(threeD ? "A 3-D tank 0.4 m x 0.4 m with 0.3 m of water" : "A 2-D tank 0.6 m wide with 0.4 m of water") +
+        " at rest (rho0 1000, Tait gamma 7, coefsound 20; Verlet, cubic spline, artificial viscosity 0.1, Fourtakas "
+        "density diffusion 0.1), run for " + number(tmax) +
         " s. Reference: hydrostatics. *bed pressure*: the least-squares pressure profile of the column (3 dp from bed "
-        "and surface, 0.15 m from the side walls) at the bed, against rho g d; *dp/dz* against rho g; *wall row "
-        "pressure*: the bed's first boundary row against rho g (eta - z) at its own depth; *max speed*: the fastest "
-        "fluid particle at the end against sqrt(g d).";
+        "and surface, " + number(side) + " m from the side walls) at the bed, against rho g d; *dp/dz* against rho g; "
+        "*wall row pressure*: the bed's first boundary row against rho g (eta - z) at its own depth; *max speed*: the "
+        "fastest fluid particle at the end against sqrt(g d).";
     if (!r.stable) return r;
     const PartArrays p = readPart(dir + "/out/data/" + partFileName(1));
     const sph::TaitEos eos = sph::TaitEos::make(p.b, 1000, 7);
     const double surface = depth + dp / 2;  // half a spacing above the top row, as the bed is below the lowest
+    auto central = [&](double x, double y) {
+        return x > side && x < width - side && (!threeD || (y > side && y < width - side));
+    };
     double Sz = 0, Szz = 0, Sp = 0, Szp = 0, wall = 0, vmax = 0;
     int nColumn = 0, nWall = 0;
     for (size_t i = 0; i < p.idp.size(); ++i) {
-        const double x = p.pos[3 * i], z = p.pos[3 * i + 2], pr = eos.pressure(p.rho[i]);
+        const double x = p.pos[3 * i], y = p.pos[3 * i + 1], z = p.pos[3 * i + 2], pr = eos.pressure(p.rho[i]);
         if (p.idp[i] < c.boundaryCount()) {
-            if (x > 0.15 && x < width - 0.15 && std::fabs(z) < 0.1 * dp) wall += pr, ++nWall;
+            if (central(x, y) && std::fabs(z) < 0.1 * dp) wall += pr, ++nWall;
             continue;
         }
-        vmax = std::max(vmax, std::hypot(double(p.vel[3 * i]), double(p.vel[3 * i + 2])));
-        if (x < 0.15 || x > width - 0.15) continue;  // away from the side walls
+        vmax = std::max(vmax, std::sqrt(double(p.vel[3 * i]) * p.vel[3 * i] + double(p.vel[3 * i + 1]) * p.vel[3 * i + 1] +
+                                        double(p.vel[3 * i + 2]) * p.vel[3 * i + 2]));
+        if (!central(x, y)) continue;  // away from the side walls
         if (z > 3 * dp && z < depth - 3 * dp) Sz += z, Szz += z * z, Sp += pr, Szp += z * pr, ++nColumn;
     }
     const double slope = (nColumn * Szp - Sz * Sp) / (nColumn * Szz - Sz * Sz);
@@ -162,6 +170,14 @@ ValidationRun stillWater2D(double dp, double tmax, bool mdbc, const RunSetup& se
                 {"wall row pressure", 100 * (wall / std::max(nWall, 1) - rhoG * surface) / (rhoG * surface)},
                 {"max speed / sqrt(g d)", 100 * vmax / std::sqrt(g * depth)}};
     return r;
+}
+
+ValidationRun stillWater2D(double dp, double tmax, bool mdbc, const RunSetup& setup) {
+    return stillWater(dp, tmax, mdbc, false, setup);
+}
+
+ValidationRun stillWater3D(double dp, double tmax, bool mdbc, const RunSetup& setup) {
+    return stillWater(dp, tmax, mdbc, true, setup);
 }
 
 ValidationRun damBreak2D(double dp, bool mdbc, const std::vector<std::pair<double, double>>& experiment,

@@ -34,6 +34,8 @@ struct ValidationRun {
 // least-squares profile against rho g d; dp/dz against rho g; the bed's first boundary row's pressure against
 // rho g (eta - z) there; the largest fluid speed at the end against sqrt(g d) (the spurious motion).
 ValidationRun stillWater2D(double dp, double tmax, bool mdbc, const RunSetup& setup);
+// The same in 3-D: a tank 0.4 m x 0.4 m with 0.3 m of water, the column 0.1 m from the side walls.
+ValidationRun stillWater3D(double dp, double tmax, bool mdbc, const RunSetup& setup);
 
 // Koshizuka & Oka's dam break (2-D, a 1 m x 2 m column in a 5 m tank) to 0.76 s; errors: RMS and largest
 // relative error of the front (99.9th percentile of fluid x) over the experiment's 15 times.
