@@ -108,7 +108,7 @@ struct BoundaryMotion::Object {
     Vec3d pistonDir{1, 0, 0};
     std::optional<AwasPaddle> awas;         // <piston><awas_zsurf>: the only motion with a state
     std::optional<FlapRegular> flap;        // <flap>: regular waves, turning about flapAxis0 -> flapAxis1
-    std::optional<PistonIrregular> irregular;  // <piston_spectrum>: irregular waves
+    std::optional<IrregularPaddle> irregular;  // <piston_spectrum>: irregular waves
     Vec3d flapAxis0{0, 0, 0}, flapAxis1{0, 1, 0};
 
     // Movement active at time t and its local time; nullptr when the object is at rest.
@@ -179,6 +179,14 @@ struct BoundaryMotion::Object {
             }
             s.translation = d * pistonDir;
             s.linVel = v * pistonDir;
+            return s;
+        }
+        if (irregular && irregular->spec().flap) {
+            const Rigid r = rotationAbout(flapAxis0, flapAxis1, irregular->angle(t + dt) - irregular->angle(t));
+            for (int i = 0; i < 9; ++i) s.r[i] = r.r[i];
+            s.centre = flapAxis0;
+            const Vec3d a = flapAxis1 - flapAxis0;
+            s.angVel = (irregular->angularVelocity(t + dt) / std::sqrt(norm2(a))) * a;
             return s;
         }
         if (irregular) {
@@ -499,21 +507,28 @@ static std::unique_ptr<BoundaryMotion::Object> regularFlap(const CaseXmlReader& 
 }
 
 // <piston_spectrum>: irregular waves of first order from a spectrum; every child is read or refused.
-static std::unique_ptr<BoundaryMotion::Object> irregularPiston(const CaseXmlReader& rd, const XMLElement* p,
+// <flap_spectrum>: the same about a flap's axis (variabledraft, flapaxis0, flapaxis1 instead of pistondir).
+static std::unique_ptr<BoundaryMotion::Object> irregularPaddle(const CaseXmlReader& rd, const XMLElement* p,
                                                                 const MkBlock& b, double gravity) {
-    static const char* known[] = {"mkbound", "waveorder", "start", "duration", "depth", "pistondir", "spectrum",
-                                  "discretization", "waveheight", "waveperiod", "peakcoef", "waves", "randomseed",
-                                  "serieini", "ramptime"};
+    const bool flap = std::string(p->Name()) == "flap_spectrum";
+    const std::string tag = p->Name();
+    std::vector<std::string> known = {"mkbound", "waveorder", "start", "duration", "depth", "spectrum",
+                                      "discretization", "waveheight", "waveperiod", "peakcoef", "waves", "randomseed",
+                                      "serieini", "ramptime"};
+    for (const char* k : flap ? std::vector<const char*>{"variabledraft", "flapaxis0", "flapaxis1"}
+                              : std::vector<const char*>{"pistondir"})
+        known.push_back(k);
     for (const XMLElement* c = p->FirstChildElement(); c; c = c->NextSiblingElement()) {
         std::string n = c->Name();
         if (n.empty() || n[0] == '_') continue;
         if (n == "savemotion" || n == "saveserie" || n == "saveseriewaves" || n == "calcserielength")
             rd.fail(c, "the irregular paddle's files are not written by sphcore yet: comment it out as <_" + n + ">");
         if (n == "awas_zsurf") rd.fail(c, "AWAS for irregular waves is not supported by sphcore yet");
-        if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return n == k; }) == std::end(known))
-            rd.fail(c, "unknown element in <piston_spectrum> (known: mkbound, waveorder, start, duration, depth, "
-                       "pistondir, spectrum, discretization, waveheight, waveperiod, peakcoef, waves, randomseed, "
-                       "serieini, ramptime)");
+        if (std::find(known.begin(), known.end(), n) == known.end()) {
+            std::string list;
+            for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+            rd.fail(c, "unknown element in <" + tag + "> (known: " + list + ")");
+        }
     }
     auto val = [&](const char* name, double def, bool req = false) { return rd.childValue(p, name, def, req); };
     auto word = [&](const char* name, const char* def) {
@@ -574,16 +589,28 @@ static std::unique_ptr<BoundaryMotion::Object> irregularPiston(const CaseXmlRead
     auto obj = std::make_unique<BoundaryMotion::Object>();
     obj->idBegin = b.begin;
     obj->idEnd = b.begin + b.count;
+    if (flap) {
+        w.flap = true;
+        w.hingeBelowBed = val("variabledraft", 0);
+        if (!(w.depth + w.hingeBelowBed > 0))
+            rd.fail(p->FirstChildElement("variabledraft"), "the hinge must lie below the still water level (depth + variabledraft > 0)");
+        obj->flapAxis0 = rd.vec(p, "flapaxis0", {0, 0, 0}, true);
+        obj->flapAxis1 = rd.vec(p, "flapaxis1", {0, 0, 0}, true);
+        if (norm2(obj->flapAxis1 - obj->flapAxis0) == 0)
+            rd.fail(p->FirstChildElement("flapaxis1"), "flapaxis0 and flapaxis1 must differ");
+    }
     obj->irregular.emplace(w);
     if (autofit) obj->irregular->setSerieStart(obj->irregular->quietStart(w.serieStart));
-    Vec3d dir = rd.vec(p, "pistondir", {1, 0, 0});
-    if (norm2(dir) == 0) rd.fail(p->FirstChildElement("pistondir"), "pistondir must not be zero");
-    obj->pistonDir = (1 / std::sqrt(norm2(dir))) * dir;
+    if (!flap) {
+        Vec3d dir = rd.vec(p, "pistondir", {1, 0, 0});
+        if (norm2(dir) == 0) rd.fail(p->FirstChildElement("pistondir"), "pistondir must not be zero");
+        obj->pistonDir = (1 / std::sqrt(norm2(dir))) * dir;
+    }
     char lbl[400];
     std::snprintf(lbl, sizeof lbl,
-                  "piston_spectrum mkbound %u: irregular waves of order 1, %s Hs %g m, Tp %g s%s, depth %g m, %d waves "
+                  "%s mkbound %u: irregular waves of order 1, %s Hs %g m, Tp %g s%s, depth %g m, %d waves "
                   "(%s) over %.4f-%.4f Hz, seed %u, series from %.4f s%s, ramp %g s",
-                  b.mkType, w.spectrum.kind == SpectrumKind::Jonswap ? "JONSWAP" : "Pierson-Moskowitz", w.spectrum.hs,
+                  tag.c_str(), b.mkType, w.spectrum.kind == SpectrumKind::Jonswap ? "JONSWAP" : "Pierson-Moskowitz", w.spectrum.hs,
                   w.spectrum.tp,
                   w.spectrum.kind == SpectrumKind::Jonswap ? (", gamma " + std::to_string(w.spectrum.gamma).substr(0, 5)).c_str() : "",
                   w.depth, w.waves, split.c_str(), obj->irregular->bandMin(), obj->irregular->bandMax(), w.seed,
@@ -608,9 +635,11 @@ BoundaryMotion::BoundaryMotion(const CaseXml& xml, std::vector<std::string>& war
             for (XMLElement* p = wp->FirstChildElement(); p; p = p->NextSiblingElement()) {
                 std::string n = p->Name();
                 if (n.empty() || n[0] == '_') continue;
-                if (n != "piston_solitary" && n != "piston" && n != "flap" && n != "piston_spectrum")
+                if (n != "piston_solitary" && n != "piston" && n != "flap" && n != "piston_spectrum" &&
+                    n != "flap_spectrum")
                     rd.fail(p, "wave paddle <" + n + "> is not supported yet (sphcore generates <piston> and <flap> "
-                               "regular waves, <piston_spectrum> irregular waves and <piston_solitary>)");
+                               "regular waves, <piston_spectrum> and <flap_spectrum> irregular waves and "
+                               "<piston_solitary>)");
                 const XMLElement* mk = p->FirstChildElement("mkbound");
                 if (!mk) rd.fail(p, "missing <mkbound value=...>");
                 uint32_t mkb = uint32_t(rd.num(mk, "value", 0, true));
@@ -626,8 +655,8 @@ BoundaryMotion::BoundaryMotion(const CaseXml& xml, std::vector<std::string>& war
             objects_.push_back(regularPiston(rd, p, *byMkbound[mkb], gravity));
             continue;
         }
-        if (std::string(p->Name()) == "piston_spectrum") {
-            objects_.push_back(irregularPiston(rd, p, *byMkbound[mkb], gravity));
+        if (std::string(p->Name()) == "piston_spectrum" || std::string(p->Name()) == "flap_spectrum") {
+            objects_.push_back(irregularPaddle(rd, p, *byMkbound[mkb], gravity));
             continue;
         }
         if (std::string(p->Name()) == "flap") {

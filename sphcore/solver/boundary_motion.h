@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "../physics/flap_regular.h"
-#include "../physics/piston_irregular.h"
+#include "../physics/irregular_paddle.h"
 #include "../physics/piston_regular.h"
 #include "../physics/piston_solitary.h"
 #include "../physics/rigid_motion.h"

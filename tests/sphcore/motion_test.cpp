@@ -1,6 +1,7 @@
 // Imposed motion of boundary blocks: rectilinear motion with begin/next sequencing, and the solitary piston.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdlib>
@@ -12,7 +13,7 @@
 #include "box_case.h"
 #include "coast/particle_files.h"
 #include "physics/kernel_wendland.h"
-#include "physics/piston_irregular.h"
+#include "physics/irregular_paddle.h"
 #include "physics/piston_regular.h"
 #include "physics/piston_solitary.h"
 #include "physics/surface_column.h"
@@ -486,25 +487,31 @@ TEST(Motion, FlapMakesTheWaveLinearTheoryAsksFor) {
 // the water level 0.91 m in front of the paddle against linear theory's elevation of the paddle's own components
 // there, over 1.5-3.5 s (before the end wall's reflection comes back). The series is irregular (no period), so
 // matching it in time shows every component made with its own amplitude and phase.
-TEST(Motion, IrregularPistonFollowsLinearTheory) {
-    const double dp = 0.02, depth = 0.2, x = 1.0, front = 0.09;
+namespace {
+
+// The level 1 m from the flume's end wall against linear theory for an irregular paddle (see below); returns the
+// correlation, the rms difference, theory's and the measured standard deviations.
+std::array<double, 4> irregularAgainstTheory(bool flap) {
+    const double dp = 0.02, depth = 0.2, x = 1.0, front = 0.09;  // the paddle's face at rest
     test::BoxCase c = paddleFlume(dp, depth, "3.5");
-    c.executionXml(R"(<special><wavepaddles><piston_spectrum><mkbound value="1"/><depth value="0.2"/>
+    const std::string tag = flap ? "flap_spectrum" : "piston_spectrum";
+    c.executionXml("<special><wavepaddles><" + tag + R"(><mkbound value="1"/><depth value="0.2"/>
         <spectrum value="jonswap"/><discretization value="random"/><waveheight value="0.04"/><waveperiod value="1.5"/>
-        <peakcoef value="3.3"/><waves value="200"/><randomseed value="7"/><ramptime value="1.5"/>
-        </piston_spectrum></wavepaddles></special>)");
-    const std::string dir = test::scratchDir("irregular").string();
+        <peakcoef value="3.3"/><waves value="200"/><randomseed value="7"/><ramptime value="1.5"/>)" +
+                   (flap ? R"(<flapaxis0 x="0.06" y="-1" z="0"/><flapaxis1 x="0.06" y="1" z="0"/>)" : "") + "</" + tag +
+                   "></wavepaddles></special>");
+    const std::string dir = test::scratchDir(flap ? "irregular_flap" : "irregular").string();
     RunOptions o;
     o.casePath = c.write(dir, "Irregular");
     o.outDir = dir + "/out";
     o.quiet = true;
     RunSummary s = Simulation(o).run();
-    ASSERT_FALSE(s.unstable) << s.stopReason;
+    EXPECT_FALSE(s.unstable) << s.stopReason;
     IrregularWaveSpec w;
     w.spectrum = {SpectrumKind::Jonswap, 0.04, 1.5, 3.3};
     w.split = SpectrumSplit::Random;
-    w.waves = 200, w.seed = 7, w.depth = depth, w.rampTime = 1.5;
-    const PistonIrregular theory(w);
+    w.waves = 200, w.seed = 7, w.depth = depth, w.rampTime = 1.5, w.flap = flap;
+    const IrregularPaddle theory(w);
     const std::string p0 = dir + "/out/data/" + partFileName(0);
     const double still = levelAt(p0, x, c.h(), 1000 * dp * dp, uint32_t(c.boundaryCount()));
     double sm = 0, st = 0, smm = 0, stt = 0, smt = 0, se = 0;
@@ -518,13 +525,29 @@ TEST(Motion, IrregularPistonFollowsLinearTheory) {
     }
     const double cov = smt / n - sm / n * st / n, vm = smm / n - sm / n * sm / n, vt = stt / n - st / n * st / n;
     const double corr = cov / std::sqrt(vm * vt), rms = std::sqrt(se / n), sdT = std::sqrt(vt);
-    std::printf("irregular waves at x = %.2f m, 1.5-3.5 s: correlation with linear theory %.3f, rms difference %.4f m "
-                "(theory's standard deviation %.4f m, measured %.4f m)\n",
-                x, corr, rms, sdT, std::sqrt(vm));
+    std::printf("irregular waves from a %s at x = %.2f m, 1.5-3.5 s: correlation with linear theory %.3f, rms "
+                "difference %.4f m (theory's standard deviation %.4f m, measured %.4f m)\n",
+                flap ? "flap" : "piston", x, corr, rms, sdT, std::sqrt(vm));
+    return {corr, rms, sdT, std::sqrt(vm)};
+}
+
+}  // namespace
+
+TEST(Motion, IrregularPistonFollowsLinearTheory) {
+    const auto [corr, rms, sdT, sdM] = irregularAgainstTheory(false);
     // Measured (2-core CPU): correlation 0.965, rms difference 0.0019 m of a 0.0067 m standard deviation, the
     // measured one 15 % low (the shortest components, 0.54 m long, are 27 spacings: SPH damps them most). With Tp 1 s
     // the band reaches 2.5 Hz (0.25 m, 12 spacings) and the correlation falls to 0.79.
     EXPECT_GT(corr, 0.93);
     EXPECT_LT(rms, 0.4 * sdT);
-    EXPECT_NEAR(std::sqrt(vm) / sdT, 1.0, 0.25);
+    EXPECT_NEAR(sdM / sdT, 1.0, 0.25);
+}
+
+// The same sea from a flap hinged on the bed at the paddle's foot (x = 0.06 m). Measured (2-core CPU): correlation
+// 0.962, rms difference 0.0019 m, standard deviation 0.0068 m against theory's 0.0067 m.
+TEST(Motion, IrregularFlapFollowsLinearTheory) {
+    const auto [corr, rms, sdT, sdM] = irregularAgainstTheory(true);
+    EXPECT_GT(corr, 0.93);
+    EXPECT_LT(rms, 0.4 * sdT);
+    EXPECT_NEAR(sdM / sdT, 1.0, 0.25);
 }

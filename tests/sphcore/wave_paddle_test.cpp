@@ -10,7 +10,7 @@
 #include "coast/error.h"
 #include "coast/particle_files.h"
 #include "physics/flap_regular.h"
-#include "physics/piston_irregular.h"
+#include "physics/irregular_paddle.h"
 #include "physics/wave_spectrum.h"
 #include "physics/piston_regular.h"
 #include "solver/boundary_motion.h"
@@ -191,9 +191,9 @@ TEST(PistonRegular, RefusesWhatItDoesNotModel) {
         }
         return std::string("accepted");
     };
-    EXPECT_NE(message("piston>", "flap_spectrum>").find("wave paddle <flap_spectrum> is not supported yet"),
+    EXPECT_NE(message("piston>", "flap_solitary>").find("wave paddle <flap_solitary> is not supported yet"),
               std::string::npos)
-        << message("piston>", "flap_spectrum>");
+        << message("piston>", "flap_solitary>");
     EXPECT_NE(message("<waveorder value=\"2\"", "<waveorder value=\"3\"").find("waveorder must be 1 or 2"),
               std::string::npos);
     EXPECT_NE(message("<pistondir", "<wavedir value=\"1\" /><pistondir").find("unknown element in <piston>"),
@@ -348,7 +348,7 @@ TEST(PistonIrregular, ComponentsFollowTheSpectrumAndTheTransferFunction) {
     w.seed = 1234;
     w.depth = 0.66;
     w.split = SpectrumSplit::Regular;
-    const PistonIrregular reg(w);
+    const IrregularPaddle reg(w);
     ASSERT_EQ(reg.components().size(), 1024u);
     EXPECT_NEAR(reg.hm0(), 0.15, 1e-12);
     const double df = (reg.bandMax() - reg.bandMin()) / 1024;
@@ -361,9 +361,9 @@ TEST(PistonIrregular, ComponentsFollowTheSpectrumAndTheTransferFunction) {
         EXPECT_LT(c.phase, 2 * M_PI);
     }
     w.split = SpectrumSplit::Random;
-    const PistonIrregular a(w), b(w);
+    const IrregularPaddle a(w), b(w);
     w.seed = 4321;
-    const PistonIrregular other(w);
+    const IrregularPaddle other(w);
     for (size_t i = 0; i < 1024; ++i) {
         const double lo = a.bandMin() + double(i) * df;
         EXPECT_GE(a.components()[i].f, lo - 1e-12);
@@ -386,7 +386,7 @@ TEST(PistonIrregular, ComponentsFollowTheSpectrumAndTheTransferFunction) {
     EXPECT_NEAR(4 * std::sqrt(var), 0.15, 0.15 * 0.03);
     // Before the start the paddle is at rest; a ramp starts it from rest.
     w.start = 1, w.rampTime = 4;
-    const PistonIrregular ramped(w);
+    const IrregularPaddle ramped(w);
     EXPECT_EQ(ramped.displacement(0.5), 0);
     EXPECT_NEAR(ramped.displacement(1.001), 0, 1e-7);
     // autofit's quiet moment: the unramped paddle is nearer rest there than on average.
@@ -423,4 +423,27 @@ TEST(PistonIrregular, ReadsMain09AndRefusesWhatItDoesNotModel) {
     EXPECT_NE(e.find("expected jonswap or pierson-moskowitz"), std::string::npos) << e;
     e = message(edit(t, "<randomseed value=\"1234\"", "<randomseed value=\"-3\""));
     EXPECT_NE(e.find("randomseed must be a whole number"), std::string::npos) << e;
+}
+
+// The same sea from a flap hinged 0.1 m below the bed: each stroke (at the still water level) is the flap's
+// transfer function's, larger than the piston's, and the flap turns by atan(X / (d + l)).
+TEST(PistonIrregular, AFlapUsesItsOwnTransferFunction) {
+    IrregularWaveSpec w;
+    w.spectrum = {SpectrumKind::PiersonMoskowitz, 0.1, 1.5, 1};
+    w.waves = 64, w.seed = 3, w.depth = 0.5;
+    const IrregularPaddle piston(w);
+    w.flap = true, w.hingeBelowBed = 0.1;
+    const IrregularPaddle flap(w);
+    ASSERT_EQ(flap.components().size(), 64u);
+    for (size_t i = 0; i < 64; i += 9) {
+        const auto &f = flap.components()[i], &p = piston.components()[i];
+        EXPECT_EQ(f.f, p.f);
+        EXPECT_EQ(f.phase, p.phase);
+        EXPECT_NEAR(f.stroke * flapHeightToStroke(f.k, 0.5, 0.1), f.a, 1e-12);
+        EXPECT_GT(f.stroke, p.stroke);
+    }
+    const double t = 7.7;
+    EXPECT_NEAR(flap.angle(t), std::atan(flap.displacement(t) / 0.6), 1e-12);
+    const double e = 1e-6;
+    EXPECT_NEAR(flap.angularVelocity(t), (flap.angle(t + e) - flap.angle(t - e)) / (2 * e), 1e-6);
 }

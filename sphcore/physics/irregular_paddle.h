@@ -4,15 +4,17 @@
 #include <random>
 #include <vector>
 
+#include "flap_regular.h"
 #include "piston_regular.h"
 #include "wave_spectrum.h"
 
 namespace coast::sph {
 
-// Irregular waves of first order from a piston (Liu & Frigaard 2001): the spectrum's band [fmin, fmax], where
+// Irregular waves of first order from a piston or a flap (Liu & Frigaard 2001): the spectrum's band [fmin, fmax], where
 // it stays above 1 % of its peak, split into N parts; one linear wave per part, amplitude a_i = sqrt(2 S(f_i) Δf),
 // scaled so that the set's Hm0 = 4 sqrt(Σ a_i²/2) is Hs exactly, with a random phase; each made by Biesel's
-// piston transfer function, stroke amplitude a_i / m1(k_i d). The paddle follows the sum:
+// transfer function, stroke amplitude a_i / m1(k_i d) (a flap's m1 for its hinge: X is then the displacement at the
+// still water level, and the flap turns by atan(X / (d + l))). The paddle follows the sum:
 //   X(t) = r(t') Σ a_i/m1_i sin(ω_i τ + φ_i),  η(x, t) = r(t') Σ a_i cos(ω_i τ + φ_i - k_i x),
 // τ = t - start + serieStart, t' = t - start, r the regular piston's ramp over rampTime seconds.
 // Frequencies: `regular` at the parts' centres; `random` uniformly within each part. Phases uniform in [0, 2π),
@@ -29,15 +31,17 @@ struct IrregularWaveSpec {
     double serieStart = 0;           // τ at t = start
     double rampTime = 0;             // seconds; 0: none
     double g = 9.81;
+    bool flap = false;         // a flap hinged hingeBelowBed below the bed instead of a piston
+    double hingeBelowBed = 0;
 };
 
-class PistonIrregular {
+class IrregularPaddle {
 public:
     struct Component {
         double f, a, stroke, k, phase;  // stroke: the paddle's amplitude a / m1
     };
 
-    explicit PistonIrregular(const IrregularWaveSpec& s) : s_(s) {
+    explicit IrregularPaddle(const IrregularWaveSpec& s) : s_(s) {
         double fmin, fmax;
         spectrumBand(s.spectrum, 0.01, fmin, fmax);
         const int n = s.waves;
@@ -59,7 +63,7 @@ public:
             const double w = 2 * M_PI * c.f;
             c.k = linearWaveNumber(w, s.depth, s.g);
             const double kd = c.k * s.depth;
-            c.stroke = c.a * (std::sinh(2 * kd) + 2 * kd) / (2 * (std::cosh(2 * kd) - 1));
+            c.stroke = c.a / (s.flap ? flapHeightToStroke(c.k, s.depth, s.hingeBelowBed) : pistonHeightToStroke(kd));
         }
         fmin_ = fmin, fmax_ = fmax;
     }
@@ -101,6 +105,12 @@ public:
         return ramp(tl) * e;
     }
     double end(double tmax) const { return s_.duration > 0 ? s_.start + s_.duration : tmax; }
+    // A flap's angle and its rate (X at the still water level over the arm d + l).
+    double angle(double t) const { return std::atan(displacement(t) / (s_.depth + s_.hingeBelowBed)); }
+    double angularVelocity(double t) const {
+        const double arm = s_.depth + s_.hingeBelowBed, q = displacement(t) / arm;
+        return velocity(t) / arm / (1 + q * q);
+    }
 
     // A quiet moment of the series from τ0 on: the τ in [τ0, τ0 + 5 Tp], sampled every Tp/100, where
     // X² + (V/ωp)² of the unramped paddle is least, so that a series entered there starts near rest.
