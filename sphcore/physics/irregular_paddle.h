@@ -78,23 +78,27 @@ public:
         return 4 * std::sqrt(m0);
     }
 
+    // The paddle's displacement x and velocity v at t, from one pass over the components (held after the end).
+    void motion(double t, double& x, double& v) const {
+        x = v = 0;
+        double tl = t - s_.start;
+        if (tl <= 0) return;
+        const bool ended = s_.duration > 0 && tl > s_.duration;
+        if (ended) tl = s_.duration;
+        double sx, sv;
+        series(tl + s_.serieStart, sx, sv);
+        x = ramp(tl) * sx;
+        v = ended ? 0 : rampRate(tl) * sx + ramp(tl) * sv;
+    }
     double displacement(double t) const {
-        const double tl = local(t);
-        if (tl <= 0) return 0;
-        double x = 0;
-        for (const Component& c : comps_) x += c.stroke * std::sin(2 * M_PI * c.f * (tl + s_.serieStart) + c.phase);
-        return ramp(tl) * x;
+        double x, v;
+        motion(t, x, v);
+        return x;
     }
     double velocity(double t) const {
-        const double tl = t - s_.start;
-        if (tl <= 0 || (s_.duration > 0 && tl > s_.duration)) return 0;
-        double x = 0, v = 0;
-        for (const Component& c : comps_) {
-            const double w = 2 * M_PI * c.f, th = w * (tl + s_.serieStart) + c.phase;
-            x += c.stroke * std::sin(th);
-            v += c.stroke * w * std::cos(th);
-        }
-        return rampRate(tl) * x + ramp(tl) * v;
+        double x, v;
+        motion(t, x, v);
+        return v;
     }
     // Linear theory's elevation at distance x from the paddle's rest position.
     double elevation(double x, double t) const {
@@ -105,11 +109,24 @@ public:
         return ramp(tl) * e;
     }
     double end(double tmax) const { return s_.duration > 0 ? s_.start + s_.duration : tmax; }
-    // A flap's angle and its rate (X at the still water level over the arm d + l).
-    double angle(double t) const { return std::atan(displacement(t) / (s_.depth + s_.hingeBelowBed)); }
+    // A flap's angle and its rate at t (X at the still water level over the arm d + l).
+    void flapMotion(double t, double& angle, double& rate) const {
+        const double arm = s_.depth + s_.hingeBelowBed;
+        double x, v;
+        motion(t, x, v);
+        const double q = x / arm;
+        angle = std::atan(q);
+        rate = v / arm / (1 + q * q);
+    }
+    double angle(double t) const {
+        double a, r;
+        flapMotion(t, a, r);
+        return a;
+    }
     double angularVelocity(double t) const {
-        const double arm = s_.depth + s_.hingeBelowBed, q = displacement(t) / arm;
-        return velocity(t) / arm / (1 + q * q);
+        double a, r;
+        flapMotion(t, a, r);
+        return r;
     }
 
     // A quiet moment of the series from τ0 on: the τ in [τ0, τ0 + 5 Tp], sampled every Tp/100, where
@@ -119,12 +136,8 @@ public:
         double best = tau0, bestValue = 1e300;
         for (int k = 0; k <= 500; ++k) {
             const double tau = tau0 + k * tp / 100;
-            double x = 0, v = 0;
-            for (const Component& c : comps_) {
-                const double w = 2 * M_PI * c.f, th = w * tau + c.phase;
-                x += c.stroke * std::sin(th);
-                v += c.stroke * w * std::cos(th);
-            }
+            double x, v;
+            series(tau, x, v);
             const double value = x * x + (v / wp) * (v / wp);
             if (value < bestValue) bestValue = value, best = tau;
         }
@@ -133,10 +146,14 @@ public:
     void setSerieStart(double tau) { s_.serieStart = tau; }
 
 private:
-    double local(double t) const {
-        double tl = t - s_.start;
-        if (s_.duration > 0 && tl > s_.duration) tl = s_.duration;
-        return tl;
+    // The unramped paddle's Σ stroke_i sin(ω_i τ + φ_i) and its τ derivative at series time τ.
+    void series(double tau, double& x, double& v) const {
+        x = v = 0;
+        for (const Component& c : comps_) {
+            const double w = 2 * M_PI * c.f, th = w * tau + c.phase;
+            x += c.stroke * std::sin(th);
+            v += c.stroke * w * std::cos(th);
+        }
     }
     double ramp(double tl) const { return smoothRamp(tl, s_.rampTime); }
     double rampRate(double tl) const { return smoothRampRate(tl, s_.rampTime); }

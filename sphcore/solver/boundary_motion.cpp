@@ -108,7 +108,8 @@ struct BoundaryMotion::Object {
     Vec3d pistonDir{1, 0, 0};
     std::optional<AwasPaddle> awas;         // <piston><awas_zsurf>: the only motion with a state
     std::optional<FlapRegular> flap;        // <flap>: regular waves, turning about flapAxis0 -> flapAxis1
-    std::optional<IrregularPaddle> irregular;  // <piston_spectrum>: irregular waves
+    std::optional<IrregularPaddle> irregular;  // <piston_spectrum>, <flap_spectrum>: irregular waves
+    double irregularLastT = -1e300, irregularLast = 0;  // the time the last step ended at, and the position then
     Vec3d flapAxis0{0, 0, 0}, flapAxis1{0, 1, 0};
 
     // Movement active at time t and its local time; nullptr when the object is at rest.
@@ -165,6 +166,21 @@ struct BoundaryMotion::Object {
         return nullptr;
     }
 
+    // A flap's step: turned from angle a0 to a1 about its axis, turning at `rate` at the step's end.
+    RigidMotionStep flapStep(RigidMotionStep s, double a0, double a1, double rate) const {
+        const Rigid r = rotationAbout(flapAxis0, flapAxis1, a1 - a0);
+        for (int i = 0; i < 9; ++i) s.r[i] = r.r[i];
+        s.centre = flapAxis0;  // p' = R (p - p0) + p0: the same map as r's
+        const Vec3d a = flapAxis1 - flapAxis0;
+        s.angVel = (rate / std::sqrt(norm2(a))) * a;
+        return s;
+    }
+    // An irregular paddle's position (a piston's displacement or a flap's angle) and its rate at t.
+    void irregularState(double t, double& x, double& v) const {
+        if (irregular->spec().flap) irregular->flapMotion(t, x, v);
+        else irregular->motion(t, x, v);
+    }
+
     RigidMotionStep step(double t, double dt) {
         RigidMotionStep s;
         s.idBegin = idBegin;
@@ -181,27 +197,21 @@ struct BoundaryMotion::Object {
             s.linVel = v * pistonDir;
             return s;
         }
-        if (irregular && irregular->spec().flap) {
-            const Rigid r = rotationAbout(flapAxis0, flapAxis1, irregular->angle(t + dt) - irregular->angle(t));
-            for (int i = 0; i < 9; ++i) s.r[i] = r.r[i];
-            s.centre = flapAxis0;
-            const Vec3d a = flapAxis1 - flapAxis0;
-            s.angVel = (irregular->angularVelocity(t + dt) / std::sqrt(norm2(a))) * a;
-            return s;
-        }
         if (irregular) {
-            s.translation = (irregular->displacement(t + dt) - irregular->displacement(t)) * pistonDir;
-            s.linVel = irregular->velocity(t + dt) * pistonDir;
+            // The paddle's state at t is the one the last step ended with: one pass over the components a step.
+            double x0 = irregularLast, x1, v1;
+            if (irregularLastT != t) {
+                double v0;
+                irregularState(t, x0, v0);
+            }
+            irregularState(t + dt, x1, v1);
+            irregularLastT = t + dt, irregularLast = x1;
+            if (irregular->spec().flap) return flapStep(s, x0, x1, v1);
+            s.translation = (x1 - x0) * pistonDir;
+            s.linVel = v1 * pistonDir;
             return s;
         }
-        if (flap) {
-            const Rigid r = rotationAbout(flapAxis0, flapAxis1, flap->angle(t + dt) - flap->angle(t));
-            for (int i = 0; i < 9; ++i) s.r[i] = r.r[i];
-            s.centre = flapAxis0;  // p' = R (p - p0) + p0: the same map as r's
-            const Vec3d a = flapAxis1 - flapAxis0;
-            s.angVel = (flap->angularVelocity(t + dt) / std::sqrt(norm2(a))) * a;
-            return s;
-        }
+        if (flap) return flapStep(s, flap->angle(t), flap->angle(t + dt), flap->angularVelocity(t + dt));
         if (!waves.empty()) {
             double d = 0, v = 0;
             for (const auto& w : waves) {
@@ -400,6 +410,30 @@ static AwasSpec awasSpec(const CaseXmlReader& rd, const XMLElement* aw, uint32_t
     return a;
 }
 
+// A wave paddle's children: each must be in `known` (or commented out with a leading '_').
+static void refuseUnknownChildren(const CaseXmlReader& rd, const XMLElement* p, const std::vector<std::string>& known) {
+    for (const XMLElement* c = p->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        const std::string n = c->Name();
+        if (n.empty() || n[0] == '_' || std::find(known.begin(), known.end(), n) != known.end()) continue;
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        rd.fail(c, "unknown element in <" + std::string(p->Name()) + "> (known: " + list + ")");
+    }
+}
+
+// A flap's hinge: its axis from flapaxis0 to flapaxis1 (two distinct points) into obj; returns variabledraft, the
+// hinge's depth below the bed, which must leave it below the still water level.
+static double readFlapHinge(const CaseXmlReader& rd, const XMLElement* p, double depth, BoundaryMotion::Object& obj) {
+    const double draft = rd.childValue(p, "variabledraft", 0);
+    if (!(depth + draft > 0))
+        rd.fail(p->FirstChildElement("variabledraft"), "the hinge must lie below the still water level (depth + variabledraft > 0)");
+    obj.flapAxis0 = rd.vec(p, "flapaxis0", {0, 0, 0}, true);
+    obj.flapAxis1 = rd.vec(p, "flapaxis1", {0, 0, 0}, true);
+    if (norm2(obj.flapAxis1 - obj.flapAxis0) == 0)
+        rd.fail(p->FirstChildElement("flapaxis1"), "flapaxis0 and flapaxis1 must differ");
+    return draft;
+}
+
 // What <piston> and <flap> share: the regular wave asked for and the paddle's timing.
 static RegularWaveSpec regularWaveSpec(const CaseXmlReader& rd, const XMLElement* p, double gravity) {
     auto val = [&](const char* name, double def, bool req = false) { return rd.childValue(p, name, def, req); };
@@ -424,15 +458,8 @@ static RegularWaveSpec regularWaveSpec(const CaseXmlReader& rd, const XMLElement
 // <piston>: regular waves of first or second order; every child is read or refused.
 static std::unique_ptr<BoundaryMotion::Object> regularPiston(const CaseXmlReader& rd, const XMLElement* p, const MkBlock& b,
                                                              double gravity) {
-    static const char* known[] = {"mkbound", "waveorder", "start", "duration", "depth", "pistondir", "waveheight",
-                                  "waveperiod", "gainstroke", "phase", "ramp", "savemotion", "awas_zsurf"};
-    for (const XMLElement* c = p->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        std::string n = c->Name();
-        if (n.empty() || n[0] == '_') continue;
-        if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return n == k; }) == std::end(known))
-            rd.fail(c, "unknown element in <piston> (known: mkbound, waveorder, start, duration, depth, pistondir, "
-                       "waveheight, waveperiod, gainstroke, phase, ramp, savemotion, awas_zsurf)");
-    }
+    refuseUnknownChildren(rd, p, {"mkbound", "waveorder", "start", "duration", "depth", "pistondir", "waveheight",
+                                  "waveperiod", "gainstroke", "phase", "ramp", "savemotion", "awas_zsurf"});
     const RegularWaveSpec w = regularWaveSpec(rd, p, gravity);
     auto obj = std::make_unique<BoundaryMotion::Object>();
     obj->idBegin = b.begin;
@@ -469,30 +496,20 @@ static std::unique_ptr<BoundaryMotion::Object> regularPiston(const CaseXmlReader
 // <flap>: regular waves of first order from a flap turning about an axis; every child is read or refused.
 static std::unique_ptr<BoundaryMotion::Object> regularFlap(const CaseXmlReader& rd, const XMLElement* p, const MkBlock& b,
                                                             double gravity) {
-    static const char* known[] = {"mkbound", "waveorder", "start", "duration", "depth", "variabledraft", "flapaxis0",
-                                  "flapaxis1", "waveheight", "waveperiod", "gainstroke", "phase", "ramp"};
-    for (const XMLElement* c = p->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        std::string n = c->Name();
-        if (n.empty() || n[0] == '_') continue;
-        if (n == "savemotion")
-            rd.fail(c, "a flap's motion file is not written by sphcore yet: comment it out as <_savemotion>");
-        if (n == "awas_zsurf") rd.fail(c, "active absorption (AWAS) is for pistons only, as in DualSPHysics");
-        if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return n == k; }) == std::end(known))
-            rd.fail(c, "unknown element in <flap> (known: mkbound, waveorder, start, duration, depth, variabledraft, "
-                       "flapaxis0, flapaxis1, waveheight, waveperiod, gainstroke, phase, ramp)");
-    }
+    if (const XMLElement* c = p->FirstChildElement("savemotion"))
+        rd.fail(c, "a flap's motion file is not written by sphcore yet: comment it out as <_savemotion>");
+    if (const XMLElement* c = p->FirstChildElement("awas_zsurf"))
+        rd.fail(c, "active absorption (AWAS) is for pistons only, as in DualSPHysics");
+    refuseUnknownChildren(rd, p, {"mkbound", "waveorder", "start", "duration", "depth", "variabledraft", "flapaxis0",
+                                  "flapaxis1", "waveheight", "waveperiod", "gainstroke", "phase", "ramp"});
     const RegularWaveSpec w = regularWaveSpec(rd, p, gravity);
     if (w.order == 2)
         rd.fail(p->FirstChildElement("waveorder"), "second-order waves from a flap are not generated by sphcore yet: "
                                                    "set waveorder to 1 (pistons generate both orders)");
-    const double draft = rd.childValue(p, "variabledraft", 0);
-    if (!(w.depth + draft > 0)) rd.fail(p->FirstChildElement("variabledraft"), "the hinge must lie below the still water level (depth + variabledraft > 0)");
     auto obj = std::make_unique<BoundaryMotion::Object>();
     obj->idBegin = b.begin;
     obj->idEnd = b.begin + b.count;
-    obj->flapAxis0 = rd.vec(p, "flapaxis0", {0, 0, 0}, true);
-    obj->flapAxis1 = rd.vec(p, "flapaxis1", {0, 0, 0}, true);
-    if (norm2(obj->flapAxis1 - obj->flapAxis0) == 0) rd.fail(p->FirstChildElement("flapaxis1"), "flapaxis0 and flapaxis1 must differ");
+    const double draft = readFlapHinge(rd, p, w.depth, *obj);
     obj->flap.emplace(w, draft);
     char lbl[400];
     std::snprintf(lbl, sizeof lbl,
@@ -519,17 +536,12 @@ static std::unique_ptr<BoundaryMotion::Object> irregularPaddle(const CaseXmlRead
                               : std::vector<const char*>{"pistondir"})
         known.push_back(k);
     for (const XMLElement* c = p->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        std::string n = c->Name();
-        if (n.empty() || n[0] == '_') continue;
+        const std::string n = c->Name();
         if (n == "savemotion" || n == "saveserie" || n == "saveseriewaves" || n == "calcserielength")
             rd.fail(c, "the irregular paddle's files are not written by sphcore yet: comment it out as <_" + n + ">");
         if (n == "awas_zsurf") rd.fail(c, "AWAS for irregular waves is not supported by sphcore yet");
-        if (std::find(known.begin(), known.end(), n) == known.end()) {
-            std::string list;
-            for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-            rd.fail(c, "unknown element in <" + tag + "> (known: " + list + ")");
-        }
     }
+    refuseUnknownChildren(rd, p, known);
     auto val = [&](const char* name, double def, bool req = false) { return rd.childValue(p, name, def, req); };
     auto word = [&](const char* name, const char* def) {
         const XMLElement* e = p->FirstChildElement(name);
@@ -591,13 +603,7 @@ static std::unique_ptr<BoundaryMotion::Object> irregularPaddle(const CaseXmlRead
     obj->idEnd = b.begin + b.count;
     if (flap) {
         w.flap = true;
-        w.hingeBelowBed = val("variabledraft", 0);
-        if (!(w.depth + w.hingeBelowBed > 0))
-            rd.fail(p->FirstChildElement("variabledraft"), "the hinge must lie below the still water level (depth + variabledraft > 0)");
-        obj->flapAxis0 = rd.vec(p, "flapaxis0", {0, 0, 0}, true);
-        obj->flapAxis1 = rd.vec(p, "flapaxis1", {0, 0, 0}, true);
-        if (norm2(obj->flapAxis1 - obj->flapAxis0) == 0)
-            rd.fail(p->FirstChildElement("flapaxis1"), "flapaxis0 and flapaxis1 must differ");
+        w.hingeBelowBed = readFlapHinge(rd, p, w.depth, *obj);
     }
     obj->irregular.emplace(w);
     if (autofit) obj->irregular->setSerieStart(obj->irregular->quietStart(w.serieStart));

@@ -26,21 +26,6 @@ DampingZone zoneX(double x0, double x1, double over, double beta) {
     return z;
 }
 
-std::string referenceCaseText(const std::string& name) {
-    std::ifstream f(test::referenceDir() / "gencase_examples" / name / (name + ".xml"));
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-// A Case.xml's text with one substring replaced (it must be there).
-std::string edited(std::string text, const std::string& from, const std::string& to) {
-    const size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
-}
-
 std::string readError(const std::string& text) {
     try {
         readDampingZones(CaseXml::parse(text, "Case.xml"));
@@ -95,7 +80,7 @@ TEST(DampingZone, FactorsObliqueZonesAndLongSteps) {
 // main_09_CasePistonDamping_IRREG: one zone from x = 11 to 15.5 m, 1 m of full reduction, redumax 10.
 TEST(DampingZones, ReadFromTheRealGenCasesCaseXml) {
     COAST_REQUIRE_REFERENCE();
-    const auto zones = readDampingZones(CaseXml::parse(referenceCaseText("main_09_CasePistonDamping_IRREG")));
+    const auto zones = readDampingZones(CaseXml::parse(test::referenceCaseXml("main_09_CasePistonDamping_IRREG")));
     ASSERT_EQ(zones.size(), 1u);
     EXPECT_DOUBLE_EQ(zones[0].origin.x, 11);
     EXPECT_DOUBLE_EQ(zones[0].direction.x, 1);
@@ -104,7 +89,7 @@ TEST(DampingZones, ReadFromTheRealGenCasesCaseXml) {
     EXPECT_DOUBLE_EQ(zones[0].reduMax, 10);
     EXPECT_DOUBLE_EQ(zones[0].factor.z, 1);
     // wavecoupling_03: two zones, one before its relaxation zone and one at the end of the flume.
-    const auto two = readDampingZones(CaseXml::parse(referenceCaseText("wavecoupling_03_CaseRZ_IrregularWaves")));
+    const auto two = readDampingZones(CaseXml::parse(test::referenceCaseXml("wavecoupling_03_CaseRZ_IrregularWaves")));
     ASSERT_EQ(two.size(), 2u);
     EXPECT_DOUBLE_EQ(two[0].direction.x, 1);
     EXPECT_DOUBLE_EQ(two[0].origin.x, -5.327560);
@@ -115,18 +100,18 @@ TEST(DampingZones, ReadFromTheRealGenCasesCaseXml) {
 
 TEST(DampingZones, WhatItDoesNotModelIsAnErrorWithItsLine) {
     COAST_REQUIRE_REFERENCE();
-    const std::string t = referenceCaseText("main_09_CasePistonDamping_IRREG");
+    const std::string t = test::referenceCaseXml("main_09_CasePistonDamping_IRREG");
     EXPECT_EQ(readError(t), "");
-    std::string e = readError(edited(edited(t, "<dampingzone>", "<dampingbox>"), "</dampingzone>", "</dampingbox>"));
+    std::string e = readError(test::replacedOnce(test::replacedOnce(t, "<dampingzone>", "<dampingbox>"), "</dampingzone>", "</dampingbox>"));
     EXPECT_NE(e.find("Case.xml:67: <dampingbox>: is not supported by sphcore yet"), std::string::npos) << e;
-    e = readError(edited(t, "<redumax value=\"10\"", "<redumax value=\"-1\""));
+    e = readError(test::replacedOnce(t, "<redumax value=\"10\"", "<redumax value=\"-1\""));
     EXPECT_NE(e.find("redumax must not be negative"), std::string::npos) << e;
-    e = readError(edited(t, "<limitmax x=\"15.5\"", "<limitmax x=\"11\""));
+    e = readError(test::replacedOnce(t, "<limitmax x=\"15.5\"", "<limitmax x=\"11\""));
     EXPECT_NE(e.find("the zone has no direction"), std::string::npos) << e;
-    e = readError(edited(t, "<overlimit value=\"1\" />", "<overlimit value=\"1\" /><domain zmin=\"0\"/>"));
+    e = readError(test::replacedOnce(t, "<overlimit value=\"1\" />", "<overlimit value=\"1\" /><domain zmin=\"0\"/>"));
     EXPECT_NE(e.find("<domain>"), std::string::npos) << e;
-    e = readError(edited(t, "<limitmin x=\"11\" y=\"0\" z=\"0\" />", ""));
+    e = readError(test::replacedOnce(t, "<limitmin x=\"11\" y=\"0\" z=\"0\" />", ""));
     EXPECT_NE(e.find("missing <limitmin>"), std::string::npos) << e;
     // Commented out with a leading underscore, a zone is left out.
-    EXPECT_EQ(readError(edited(edited(t, "<dampingzone>", "<_dampingzone>"), "</dampingzone>", "</_dampingzone>")), "");
+    EXPECT_EQ(readError(test::replacedOnce(test::replacedOnce(t, "<dampingzone>", "<_dampingzone>"), "</dampingzone>", "</_dampingzone>")), "");
 }

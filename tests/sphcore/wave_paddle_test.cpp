@@ -211,22 +211,6 @@ TEST(PistonRegular, RefusesWhatItDoesNotModel) {
 
 namespace {
 
-// The real GenCase's Case.xml of an example of the corpus, as text.
-std::string referenceCaseXml(const std::string& name) {
-    std::ifstream f(test::referenceDir() / "gencase_examples" / name / (name + ".xml"));
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-}
-
-// t with its first `from` replaced by `to` (which must be there).
-std::string replacedOnce(std::string t, const std::string& from, const std::string& to) {
-    const auto at = t.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) t.replace(at, from.size(), to);
-    return t;
-}
-
 // What BoundaryMotion makes of a Case.xml's text: its first motion's description, or the error it stops with.
 std::string motionMessage(const std::string& text, const std::string& scratch) {
     auto p = test::scratchDir(scratch) / "case.xml";
@@ -294,8 +278,8 @@ TEST(FlapRegular, StrokeAndAngle) {
 // (second order, the motion file), read once first order and no motion file are asked for.
 TEST(FlapRegular, ReadsMain08AndRefusesWhatItDoesNotModel) {
     COAST_REQUIRE_REFERENCE();
-    const std::string text = referenceCaseXml("main_08_CaseFlapBeach_REG");
-    auto edit = replacedOnce;
+    const std::string text = test::referenceCaseXml("main_08_CaseFlapBeach_REG");
+    auto edit = test::replacedOnce;
     auto message = [](const std::string& t) { return motionMessage(t, "flap_read"); };
     std::string e = message(text);
     EXPECT_NE(e.find(":82: <savemotion>: a flap's motion file is not written by sphcore yet"), std::string::npos) << e;
@@ -400,8 +384,8 @@ TEST(PistonIrregular, ComponentsFollowTheSpectrumAndTheTransferFunction) {
 // a regular or random split and no files are asked for.
 TEST(PistonIrregular, ReadsMain09AndRefusesWhatItDoesNotModel) {
     COAST_REQUIRE_REFERENCE();
-    const std::string text = referenceCaseXml("main_09_CasePistonDamping_IRREG");
-    auto edit = replacedOnce;
+    const std::string text = test::referenceCaseXml("main_09_CasePistonDamping_IRREG");
+    auto edit = test::replacedOnce;
     auto message = [](const std::string& t) { return motionMessage(t, "irregular_read"); };
     std::string e = message(text);
     EXPECT_NE(e.find(":91: <savemotion>: the irregular paddle's files are not written by sphcore yet"), std::string::npos) << e;

@@ -15,6 +15,20 @@ fs::path referenceDir() {
     return fs::is_directory(p) ? p : fs::path();
 }
 
+std::string referenceCaseXml(const std::string& name) {
+    const fs::path p = referenceDir() / "gencase_examples" / name / (name + ".xml");
+    std::ifstream f(p);
+    if (!f) throw std::runtime_error("cannot read " + p.string());
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+std::string replacedOnce(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
 fs::path coarseDir() { return referenceDir() / "dambreak_coarse"; }
 fs::path binaryDir() { return fs::path(COAST_BINARY_DIR); }
 

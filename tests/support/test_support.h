@@ -15,6 +15,10 @@ void writeBytes(const std::filesystem::path& p, const std::vector<uint8_t>& b);
 std::filesystem::path scratchDir(const std::string& name);
 // The folder scratchDir(name) gives in the running test, left as it is.
 std::filesystem::path scratchPath(const std::string& name);
+// The text of the real GenCase's Case.xml of the corpus example `name` (reference/gencase_examples/name/name.xml).
+std::string referenceCaseXml(const std::string& name);
+// text with its first `from` replaced by `to`; a test failure where `from` is not there.
+std::string replacedOnce(std::string text, const std::string& from, const std::string& to);
 
 }  // namespace coast::test
 
