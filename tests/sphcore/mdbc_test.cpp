@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "coast/error.h"
 #include "coast/particle_files.h"
@@ -273,4 +274,19 @@ TEST(MdbcInitialize, CylinderNormalsPointRadiallyToTheSurface) {
     }
     EXPECT_EQ(n, 2786);
     EXPECT_EQ(kept, 147122);
+    // Told the particles lie outside, or given a cylinder of no axis, the case is refused with the line.
+    for (const auto& [from, to, what] : {std::tuple{std::string("<inside v=\"true\""), std::string("<inside v=\"false\""),
+                                                    std::string("is inside the cylinder (its <inside> says false)")},
+                                         std::tuple{std::string("<center2 x=\"2.21\" y=\"0\" z=\"0.70\""),
+                                                    std::string("<center2 x=\"2.21\" y=\"0\" z=\"-0.1\""),
+                                                    std::string("center1 and center2 must differ")}}) {
+        std::ofstream(dir + "/Case.xml") << test::replacedOnce(test::referenceCaseXml(name), from, to);
+        try {
+            loadCase(dir + "/Case");
+            ADD_FAILURE() << "accepted: " << to;
+        } catch (const FormatError& e) {
+            EXPECT_NE(std::string(e.what()).find("<boundnormal_cylinder>"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    }
 }
